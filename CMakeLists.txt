@@ -1,0 +1,46 @@
+cmake_minimum_required(VERSION 3.20)
+project(Fastpow LANGUAGES C CXX)
+
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+set(CMAKE_CXX_STANDARD 17)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_POSITION_INDEPENDENT_CODE ON)
+
+# LLVM 22 by default; any of 19..22 through -DLLVM_DIR=/usr/lib/llvm-N/lib/cmake/llvm.
+if(NOT LLVM_DIR)
+  foreach(version 22 21 20 19)
+    if(EXISTS /usr/lib/llvm-${version}/lib/cmake/llvm/LLVMConfig.cmake)
+      set(LLVM_DIR /usr/lib/llvm-${version}/lib/cmake/llvm)
+      break()
+    endif()
+  endforeach()
+endif()
+find_package(LLVM REQUIRED CONFIG)
+if(LLVM_VERSION_MAJOR VERSION_LESS 19 OR LLVM_VERSION_MAJOR VERSION_GREATER 22)
+  message(FATAL_ERROR "Fastpow needs LLVM 19 to 22; found ${LLVM_PACKAGE_VERSION} "
+                      "in ${LLVM_DIR}. Point -DLLVM_DIR at a supported one.")
+endif()
+message(STATUS "Fastpow: LLVM ${LLVM_PACKAGE_VERSION} from ${LLVM_DIR}")
+
+# The clang of the same release compiles the end-to-end tests and benchmarks.
+find_program(FASTPOW_CLANG NAMES clang PATHS ${LLVM_TOOLS_BINARY_DIR} NO_DEFAULT_PATH)
+find_program(FASTPOW_OPT NAMES opt PATHS ${LLVM_TOOLS_BINARY_DIR} NO_DEFAULT_PATH)
+find_program(FASTPOW_FILECHECK NAMES FileCheck PATHS ${LLVM_TOOLS_BINARY_DIR} NO_DEFAULT_PATH)
+find_program(FASTPOW_LIT NAMES lit lit.py
+  PATHS ${LLVM_TOOLS_BINARY_DIR} ${LLVM_TOOLS_BINARY_DIR}/../build/utils/lit
+  NO_DEFAULT_PATH)
+
+option(FASTPOW_BUILD_TESTS "Build the tests" ON)
+option(FASTPOW_BUILD_BENCHMARKS "Build the benchmarks" ON)
+
+include_directories(${CMAKE_SOURCE_DIR}/include)
+
+add_subdirectory(runtime)
+add_subdirectory(lib)
+add_subdirectory(tools)
+if(FASTPOW_BUILD_TESTS)
+  enable_testing()
+  add_subdirectory(test)
+endif()

@@ -1,0 +1,42 @@
+//===- fastpow/ScalarOps.h - Host-integer backend for Datapath.h -*- C++ -*-===//
+//
+// Evaluates the Fastpow datapath on host integers. This is the reference:
+// every operation is the exact modular operation Datapath.h specifies.
+//
+//===----------------------------------------------------------------------===//
+
+#ifndef FASTPOW_SCALAROPS_H
+#define FASTPOW_SCALAROPS_H
+
+#include <cstdint>
+
+namespace fastpow {
+
+struct ScalarOps {
+  using Word = uint32_t;
+  using Wide = uint64_t;
+  using Bool = bool;
+
+  static Word lit(uint32_t V) { return V; }
+  static Wide litWide(uint64_t V) { return V; }
+  static Word add(Word A, Word B) { return A + B; }
+  static Word sub(Word A, Word B) { return A - B; }
+  static Word band(Word A, Word B) { return A & B; }
+  static Word bor(Word A, Word B) { return A | B; }
+  static Word lshr(Word A, unsigned N) { return A >> N; }
+  static Word shl(Word A, unsigned N) { return A << N; }
+  static Word lshrVar(Word A, Word N) { return A >> N; }
+  static Word shlVar(Word A, Word N) { return A << N; }
+  static Word umin(Word A, Word B) { return A < B ? A : B; }
+  static Bool ult(Word A, Word B) { return A < B; }
+  static Bool eq(Word A, Word B) { return A == B; }
+  static Word select(Bool C, Word T, Word F) { return C ? T : F; }
+  static Wide mulWide(Word A, Word B) { return Wide(A) * Wide(B); }
+  static Wide lshrWide(Wide A, unsigned N) { return A >> N; }
+  static Bool ultWide(Wide A, Wide B) { return A < B; }
+  static Word trunc(Wide A) { return Word(A); }
+};
+
+} // namespace fastpow
+
+#endif // FASTPOW_SCALAROPS_H

@@ -1,0 +1,45 @@
+/*===- fastpow/fastpow.h - Fastpow runtime reference, C API -------*- C -*-===*\
+ *
+ * The reference implementation of every Fastpow variant. The compiler plugin
+ * emits IR that computes exactly these bits; tests check it.
+ *
+\*===----------------------------------------------------------------------===*/
+
+#ifndef FASTPOW_FASTPOW_H
+#define FASTPOW_FASTPOW_H
+
+#include <stdint.h>
+
+#ifdef __cplusplus
+extern "C" {
+#endif
+
+/* Largest value of the 8.16 exponent register (255 + 65535/65536). */
+#define FASTPOW_FIXED_MAX 0x00FFFFFFu
+
+/* |s| in 8.16 fixed point: rounded to nearest (ties up), at least 1 for any
+ * s != 0, FASTPOW_FIXED_MAX for |s| >= 256 and for NaN. */
+uint32_t fastpow_exponent_to_fixed(float s);
+
+/* Nonzero when s is in [0, 256), the exponents the datapath represents. */
+int fastpow_exponent_in_range(float s);
+
+/* The paper's datapath: base^(s_fixed / 65536) for base in [0, 1] (-0 is 0).
+ * Defined bit for bit on every input; meaningful only on that domain. */
+float fastpow_fixed(float base, uint32_t s_fixed);
+
+/* fastpow_fixed(base, fastpow_exponent_to_fixed(s)). */
+float fastpowf(float base, float s);
+
+/* The same functions on raw IEEE bits, for exhaustive tests. */
+uint32_t fastpow_bits(uint32_t base_bits, uint32_t s_fixed);
+
+/* The paper's maximum absolute error, and the one measured for this
+ * implementation (see docs/ACCURACY.md for the grid). */
+#define FASTPOW_PAPER_MAX_ABS_ERROR 0.019217
+
+#ifdef __cplusplus
+}
+#endif
+
+#endif /* FASTPOW_FASTPOW_H */

@@ -1,0 +1,231 @@
+//===- lib/BaseRange.cpp - What the IR proves about pow's base -------------===//
+
+#include "BaseRange.h"
+#include "Compat.h"
+
+#include "llvm/IR/Constants.h"
+#include "llvm/IR/InstrTypes.h"
+#include "llvm/IR/Instructions.h"
+#include "llvm/IR/IntrinsicInst.h"
+#include "llvm/IR/PatternMatch.h"
+
+#include <algorithm>
+#include <cmath>
+
+using namespace llvm;
+using namespace llvm::PatternMatch;
+
+namespace fastpow {
+
+// Deep enough for clamp-of-clamp through a phi and a vector lane, shallow
+// enough to stay linear on any IR.
+static constexpr unsigned MaxDepth = 8;
+
+FPRange FPRange::exactly(double V) {
+  FPRange R;
+  if (std::isnan(V))
+    return R;
+  R.Lo = R.Hi = V;
+  R.MayBeNaN = false;
+  return R;
+}
+
+FPRange FPRange::unionWith(const FPRange &O) const {
+  FPRange R;
+  R.Lo = std::min(Lo, O.Lo);
+  R.Hi = std::max(Hi, O.Hi);
+  R.MayBeNaN = MayBeNaN || O.MayBeNaN;
+  return R;
+}
+
+FPRange FPRange::intersectWith(const FPRange &O) const {
+  FPRange R;
+  R.Lo = std::max(Lo, O.Lo);
+  R.Hi = std::min(Hi, O.Hi);
+  R.MayBeNaN = MayBeNaN && O.MayBeNaN;
+  return R;
+}
+
+static double toDouble(const APFloat &F) {
+  APFloat D = F;
+  bool LosesInfo;
+  D.convert(APFloat::IEEEdouble(), APFloat::rmNearestTiesToEven, &LosesInfo);
+  return D.convertToDouble();
+}
+
+static FPRange rangeOfConstant(const Constant *C) {
+  const APFloat *F;
+  if (match(C, m_APFloat(F)))
+    return FPRange::exactly(toDouble(*F));
+  auto *VT = dyn_cast<FixedVectorType>(C->getType());
+  if (!VT)
+    return FPRange();
+  FPRange R;
+  for (unsigned I = 0, E = VT->getNumElements(); I != E; ++I) {
+    auto *Elt = dyn_cast_or_null<ConstantFP>(C->getAggregateElement(I));
+    if (!Elt)
+      return FPRange();
+    FPRange Lane = FPRange::exactly(toDouble(Elt->getValueAPF()));
+    R = I == 0 ? Lane : R.unionWith(Lane);
+  }
+  return R;
+}
+
+/// What `fcmp Pred X, C` being true says about X.
+static FPRange rangeWhenTrue(CmpInst::Predicate Pred, double C) {
+  FPRange R;
+  R.MayBeNaN = !CmpInst::isOrdered(Pred);
+  switch (Pred) {
+  case CmpInst::FCMP_OGT:
+  case CmpInst::FCMP_OGE:
+  case CmpInst::FCMP_UGT:
+  case CmpInst::FCMP_UGE:
+    R.Lo = C;
+    break;
+  case CmpInst::FCMP_OLT:
+  case CmpInst::FCMP_OLE:
+  case CmpInst::FCMP_ULT:
+  case CmpInst::FCMP_ULE:
+    R.Hi = C;
+    break;
+  case CmpInst::FCMP_OEQ:
+  case CmpInst::FCMP_UEQ:
+    R.Lo = R.Hi = C;
+    break;
+  case CmpInst::FCMP_UNO:
+  case CmpInst::FCMP_TRUE:
+    R.MayBeNaN = true;
+    break;
+  default: // ONE, UNE, ORD, FALSE: no bound on X.
+    break;
+  }
+  return R;
+}
+
+/// The constraint a select's condition puts on \p Arm when that arm is
+/// chosen (\p Taken is the condition's value for it).
+static FPRange armConstraint(const Value *Cond, const Value *Arm, bool Taken) {
+  auto *Cmp = dyn_cast<FCmpInst>(Cond);
+  if (!Cmp)
+    return FPRange();
+  const Value *LHS = Cmp->getOperand(0), *RHS = Cmp->getOperand(1);
+  CmpInst::Predicate P = Cmp->getPredicate();
+  const APFloat *C;
+  if (LHS == Arm && match(RHS, m_APFloat(C))) {
+    // X pred C
+  } else if (RHS == Arm && match(LHS, m_APFloat(C))) {
+    P = CmpInst::getSwappedPredicate(P);
+  } else {
+    return FPRange();
+  }
+  if (!Taken)
+    P = CmpInst::getInversePredicate(P);
+  double Bound = toDouble(*C);
+  if (std::isnan(Bound)) // Every compare with NaN has a fixed outcome.
+    return FPRange();
+  return rangeWhenTrue(P, Bound);
+}
+
+static FPRange rangeOf(const Value *V, const SimplifyQuery &SQ, unsigned Depth);
+
+static FPRange rangeOfIntrinsic(const IntrinsicInst *II,
+                                const SimplifyQuery &SQ, unsigned Depth) {
+  Intrinsic::ID ID = II->getIntrinsicID();
+  auto Arg = [&](unsigned I) { return rangeOf(II->getArgOperand(I), SQ, Depth + 1); };
+  if (compat::isMaxNumLike(ID) || compat::isMinNumLike(ID) ||
+      ID == Intrinsic::maximum || ID == Intrinsic::minimum) {
+    FPRange A = Arg(0), B = Arg(1);
+    bool IsMax = compat::isMaxNumLike(ID) || ID == Intrinsic::maximum;
+    FPRange R;
+    R.Lo = IsMax ? std::max(A.Lo, B.Lo) : std::min(A.Lo, B.Lo);
+    R.Hi = IsMax ? std::max(A.Hi, B.Hi) : std::min(A.Hi, B.Hi);
+    if (ID == Intrinsic::maximum || ID == Intrinsic::minimum) {
+      R.MayBeNaN = A.MayBeNaN || B.MayBeNaN; // NaN propagates.
+      return R;
+    }
+    // maxnum/minnum return the other operand when one is NaN. (Whether a
+    // signaling NaN is quieted instead is target-dependent; LLVM treats NaNs
+    // as quiet outside constrained FP, and so does this analysis.)
+    R.MayBeNaN = A.MayBeNaN && B.MayBeNaN;
+    if (A.MayBeNaN)
+      R = R.unionWith(FPRange{B.Lo, B.Hi, R.MayBeNaN});
+    if (B.MayBeNaN)
+      R = R.unionWith(FPRange{A.Lo, A.Hi, R.MayBeNaN});
+    return R;
+  }
+  if (ID == Intrinsic::fabs) {
+    FPRange A = Arg(0);
+    FPRange R = A;
+    if (A.Lo < 0.0) {
+      R.Lo = A.Hi < 0.0 ? -A.Hi : 0.0;
+      R.Hi = std::max(-A.Lo, A.Hi);
+    }
+    return R;
+  }
+  return FPRange();
+}
+
+static FPRange rangeOfInstruction(const Instruction *I, const SimplifyQuery &SQ,
+                                  unsigned Depth) {
+  if (auto *II = dyn_cast<IntrinsicInst>(I))
+    return rangeOfIntrinsic(II, SQ, Depth);
+  if (auto *Sel = dyn_cast<SelectInst>(I)) {
+    const Value *Cond = Sel->getCondition();
+    FPRange T = rangeOf(Sel->getTrueValue(), SQ, Depth + 1)
+                    .intersectWith(armConstraint(Cond, Sel->getTrueValue(), true));
+    FPRange F = rangeOf(Sel->getFalseValue(), SQ, Depth + 1)
+                    .intersectWith(armConstraint(Cond, Sel->getFalseValue(), false));
+    return T.unionWith(F);
+  }
+  if (auto *Phi = dyn_cast<PHINode>(I)) {
+    if (Phi->getNumIncomingValues() == 0)
+      return FPRange();
+    FPRange R = rangeOf(Phi->getIncomingValue(0), SQ, Depth + 1);
+    for (unsigned K = 1, E = Phi->getNumIncomingValues(); K != E; ++K)
+      R = R.unionWith(rangeOf(Phi->getIncomingValue(K), SQ, Depth + 1));
+    return R;
+  }
+  switch (I->getOpcode()) {
+  case Instruction::FPExt:
+  case Instruction::FPTrunc: // Rounding is monotonic; 0 and 1 are exact.
+  case Instruction::ExtractElement:
+    return rangeOf(I->getOperand(0), SQ, Depth + 1);
+  case Instruction::InsertElement:
+    return rangeOf(I->getOperand(0), SQ, Depth + 1)
+        .unionWith(rangeOf(I->getOperand(1), SQ, Depth + 1));
+  case Instruction::ShuffleVector: {
+    // Lanes come from either source; an undefined lane is poison anyway.
+    FPRange R = rangeOf(I->getOperand(0), SQ, Depth + 1);
+    if (!isa<PoisonValue>(I->getOperand(1)) && !isa<UndefValue>(I->getOperand(1)))
+      R = R.unionWith(rangeOf(I->getOperand(1), SQ, Depth + 1));
+    return R;
+  }
+  default:
+    return FPRange();
+  }
+}
+
+static FPRange rangeOf(const Value *V, const SimplifyQuery &SQ, unsigned Depth) {
+  if (auto *C = dyn_cast<Constant>(V))
+    return rangeOfConstant(C);
+  FPRange R;
+  if (Depth < MaxDepth)
+    if (auto *I = dyn_cast<Instruction>(V))
+      R = rangeOfInstruction(I, SQ, Depth);
+  // ValueTracking adds what it knows of NaN and sign (nofpclass, assumes,
+  // known-bits of the producing operations).
+  KnownFPClass Known = compat::knownFPClass(V, SQ);
+  FPRange VT;
+  VT.MayBeNaN = !Known.isKnownNeverNaN();
+  if (Known.cannotBeOrderedLessThanZero())
+    VT.Lo = 0.0;
+  if (Known.isKnownNever(fcPosInf | fcPosNormal | fcPosSubnormal))
+    VT.Hi = 0.0;
+  return R.intersectWith(VT);
+}
+
+FPRange computeFPRange(const Value *V, const SimplifyQuery &SQ) {
+  return rangeOf(V, SQ, 0);
+}
+
+} // namespace fastpow

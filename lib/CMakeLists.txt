@@ -1,0 +1,25 @@
+# The pass plugin: a loadable module, resolved against the opt/clang that
+# loads it, so it links no LLVM library itself.
+add_library(Fastpow MODULE
+  BaseRange.cpp
+  FastpowPass.cpp
+  Lowering.cpp
+  Plugin.cpp
+  PowCall.cpp
+)
+target_include_directories(Fastpow SYSTEM PRIVATE ${LLVM_INCLUDE_DIRS})
+separate_arguments(FASTPOW_LLVM_DEFINITIONS NATIVE_COMMAND ${LLVM_DEFINITIONS})
+target_compile_definitions(Fastpow PRIVATE ${FASTPOW_LLVM_DEFINITIONS})
+if(NOT LLVM_ENABLE_RTTI)
+  target_compile_options(Fastpow PRIVATE -fno-rtti)
+endif()
+target_compile_options(Fastpow PRIVATE -Wall -Wextra -Wno-unused-parameter)
+set_target_properties(Fastpow PROPERTIES PREFIX "lib" OUTPUT_NAME "Fastpow")
+
+# How clang loads the plugin. Before clang 22, -mllvm is parsed before
+# -fpass-plugin plugins load, so the plugin's own options need -Xclang -load.
+set(FASTPOW_CLANG_PLUGIN_FLAGS -fpass-plugin=$<TARGET_FILE:Fastpow>)
+if(LLVM_VERSION_MAJOR VERSION_LESS 22)
+  list(PREPEND FASTPOW_CLANG_PLUGIN_FLAGS -Xclang -load -Xclang $<TARGET_FILE:Fastpow>)
+endif()
+set(FASTPOW_CLANG_PLUGIN_FLAGS ${FASTPOW_CLANG_PLUGIN_FLAGS} PARENT_SCOPE)

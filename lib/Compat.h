@@ -1,0 +1,82 @@
+//===- lib/Compat.h - The one place LLVM versions differ ---------*- C++ -*-===//
+//
+// Fastpow builds against LLVM 19 to 22. Every API difference between those
+// releases is absorbed here, so the rest of the plugin reads as plain LLVM.
+//
+//===----------------------------------------------------------------------===//
+
+#ifndef FASTPOW_COMPAT_H
+#define FASTPOW_COMPAT_H
+
+#include "llvm/Analysis/SimplifyQuery.h"
+#include "llvm/Analysis/ValueTracking.h"
+#include "llvm/Config/llvm-config.h"
+#include "llvm/IR/IntrinsicInst.h"
+#include "llvm/Passes/PassBuilder.h"
+
+#if LLVM_VERSION_MAJOR < 19 || LLVM_VERSION_MAJOR > 22
+#error "Fastpow supports LLVM 19 to 22"
+#endif
+
+#if LLVM_VERSION_MAJOR >= 22
+#include "llvm/Plugins/PassPlugin.h"
+#else
+#include "llvm/Passes/PassPlugin.h"
+#endif
+
+#if LLVM_VERSION_MAJOR >= 21
+#include "llvm/Support/KnownFPClass.h"
+#endif
+
+#include <functional>
+
+namespace fastpow {
+namespace compat {
+
+/// ValueTracking's FP class query; LLVM 21 moved Depth behind the query.
+inline llvm::KnownFPClass knownFPClass(const llvm::Value *V,
+                                       const llvm::SimplifyQuery &SQ) {
+#if LLVM_VERSION_MAJOR >= 21
+  return llvm::computeKnownFPClass(V, llvm::fcAllFlags, SQ);
+#else
+  return llvm::computeKnownFPClass(V, llvm::fcAllFlags, /*Depth=*/0, SQ);
+#endif
+}
+
+/// The IEEE-754-2019 maximumNumber/minimumNumber intrinsics (LLVM 20+)
+/// have maxnum/minnum's NaN behaviour.
+inline bool isMaxNumLike(llvm::Intrinsic::ID ID) {
+#if LLVM_VERSION_MAJOR >= 20
+  if (ID == llvm::Intrinsic::maximumnum)
+    return true;
+#endif
+  return ID == llvm::Intrinsic::maxnum;
+}
+
+inline bool isMinNumLike(llvm::Intrinsic::ID ID) {
+#if LLVM_VERSION_MAJOR >= 20
+  if (ID == llvm::Intrinsic::minimumnum)
+    return true;
+#endif
+  return ID == llvm::Intrinsic::minnum;
+}
+
+/// The early-simplification extension point gained an LTO-phase argument in
+/// LLVM 20.
+inline void registerEarlySimplification(
+    llvm::PassBuilder &PB,
+    std::function<void(llvm::ModulePassManager &, llvm::OptimizationLevel)>
+        Callback) {
+#if LLVM_VERSION_MAJOR >= 20
+  PB.registerPipelineEarlySimplificationEPCallback(
+      [Callback](llvm::ModulePassManager &MPM, llvm::OptimizationLevel Level,
+                 llvm::ThinOrFullLTOPhase) { Callback(MPM, Level); });
+#else
+  PB.registerPipelineEarlySimplificationEPCallback(Callback);
+#endif
+}
+
+} // namespace compat
+} // namespace fastpow
+
+#endif // FASTPOW_COMPAT_H

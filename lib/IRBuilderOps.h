@@ -1,0 +1,66 @@
+//===- lib/IRBuilderOps.h - IR backend for Datapath.h ------------*- C++ -*-===//
+//
+// Emits the Fastpow datapath as integer IR through an IRBuilder. Works on
+// scalars and fixed-width vectors alike: constants are splatted to the lane
+// type, so the same description yields a vector sequence for vector calls.
+// IRBuilder's constant folder folds every step whose inputs are constants,
+// which is how a constant exponent becomes a constant 8.16 value.
+//
+//===----------------------------------------------------------------------===//
+
+#ifndef FASTPOW_IRBUILDEROPS_H
+#define FASTPOW_IRBUILDEROPS_H
+
+#include "llvm/IR/Constants.h"
+#include "llvm/IR/DerivedTypes.h"
+#include "llvm/IR/IRBuilder.h"
+
+namespace fastpow {
+
+class IRBuilderOps {
+public:
+  using Word = llvm::Value *;
+  using Wide = llvm::Value *;
+  using Bool = llvm::Value *;
+
+  /// \p WordTy is i32 or <N x i32>; the wide type has the same shape.
+  IRBuilderOps(llvm::IRBuilderBase &B, llvm::Type *WordTy)
+      : B(B), WordTy(WordTy),
+        WideTy(llvm::Type::getIntNTy(WordTy->getContext(), 64)) {
+    if (auto *VT = llvm::dyn_cast<llvm::VectorType>(WordTy))
+      WideTy = llvm::VectorType::get(WideTy, VT->getElementCount());
+  }
+
+  Word lit(uint32_t V) { return llvm::ConstantInt::get(WordTy, V); }
+  Wide litWide(uint64_t V) { return llvm::ConstantInt::get(WideTy, V); }
+  Word add(Word A, Word C) { return B.CreateAdd(A, C); }
+  Word sub(Word A, Word C) { return B.CreateSub(A, C); }
+  Word band(Word A, Word C) { return B.CreateAnd(A, C); }
+  Word bor(Word A, Word C) { return B.CreateOr(A, C); }
+  Word lshr(Word A, unsigned N) { return B.CreateLShr(A, N); }
+  Word shl(Word A, unsigned N) { return B.CreateShl(A, N); }
+  Word lshrVar(Word A, Word N) { return B.CreateLShr(A, N); }
+  Word shlVar(Word A, Word N) { return B.CreateShl(A, N); }
+  Word umin(Word A, Word C) {
+    return B.CreateBinaryIntrinsic(llvm::Intrinsic::umin, A, C);
+  }
+  Bool ult(Word A, Word C) { return B.CreateICmpULT(A, C); }
+  Bool eq(Word A, Word C) { return B.CreateICmpEQ(A, C); }
+  Word select(Bool C, Word T, Word F) { return B.CreateSelect(C, T, F); }
+  Wide mulWide(Word A, Word C) {
+    // Two zero-extended 32-bit factors never wrap 64 bits.
+    return B.CreateNUWMul(B.CreateZExt(A, WideTy), B.CreateZExt(C, WideTy));
+  }
+  Wide lshrWide(Wide A, unsigned N) { return B.CreateLShr(A, N); }
+  Bool ultWide(Wide A, Wide C) { return B.CreateICmpULT(A, C); }
+  Word trunc(Wide A) { return B.CreateTrunc(A, WordTy); }
+
+private:
+  llvm::IRBuilderBase &B;
+  llvm::Type *WordTy;
+  llvm::Type *WideTy;
+};
+
+} // namespace fastpow
+
+#endif // FASTPOW_IRBUILDEROPS_H

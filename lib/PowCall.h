@@ -1,0 +1,42 @@
+//===- lib/PowCall.h - Recognizing pow calls and their gates -----*- C++ -*-===//
+//
+// Which calls are a pow at all, and whether this one may be treated as the
+// math function pow (not a user's function, not under strictfp, ...).
+// Mirrors how SimplifyLibCalls' optimizePow decides what it may touch.
+//
+//===----------------------------------------------------------------------===//
+
+#ifndef FASTPOW_POWCALL_H
+#define FASTPOW_POWCALL_H
+
+#include "llvm/ADT/StringRef.h"
+#include "llvm/IR/Instructions.h"
+
+#include <optional>
+
+namespace llvm {
+class TargetLibraryInfo;
+} // namespace llvm
+
+namespace fastpow {
+
+struct PowCall {
+  llvm::CallInst *Call;
+  bool IsIntrinsic;      // llvm.pow.* rather than a libcall.
+  llvm::StringRef Name;  // "llvm.pow.f32", "powf", ...
+  llvm::Value *base() const { return Call->getArgOperand(0); }
+  llvm::Value *exponent() const { return Call->getArgOperand(1); }
+};
+
+/// Any call that names pow: llvm.pow.*, or a direct call to pow, powf or
+/// powl with two arguments, whatever its attributes. Others are not pow.
+std::optional<PowCall> recognizePow(llvm::CallInst &CI);
+
+/// Why \p P must keep its exact semantics regardless of what the user opted
+/// into, or nullptr when it is the math function pow in a default FP
+/// environment.
+const char *whyNotMathPow(const PowCall &P, const llvm::TargetLibraryInfo &TLI);
+
+} // namespace fastpow
+
+#endif // FASTPOW_POWCALL_H

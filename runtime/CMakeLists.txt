@@ -1,0 +1,2 @@
+add_library(fastpow_runtime STATIC fastpow.cpp)
+target_include_directories(fastpow_runtime PUBLIC ${CMAKE_SOURCE_DIR}/include)

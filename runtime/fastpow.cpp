@@ -1,0 +1,49 @@
+//===- runtime/fastpow.cpp - Fastpow runtime reference ---------------------===//
+//
+// The C entry points: Datapath.h evaluated on host integers.
+//
+//===----------------------------------------------------------------------===//
+
+#include "fastpow/fastpow.h"
+#include "fastpow/Datapath.h"
+#include "fastpow/ScalarOps.h"
+
+#include <cstring>
+
+using namespace fastpow;
+
+static uint32_t toBits(float F) {
+  uint32_t B;
+  std::memcpy(&B, &F, sizeof B);
+  return B;
+}
+
+static float fromBits(uint32_t B) {
+  float F;
+  std::memcpy(&F, &B, sizeof F);
+  return F;
+}
+
+extern "C" {
+
+uint32_t fastpow_exponent_to_fixed(float S) {
+  ScalarOps O;
+  return exponentToFixed(O, toBits(S));
+}
+
+int fastpow_exponent_in_range(float S) { return S >= 0.0f && S < 256.0f; }
+
+uint32_t fastpow_bits(uint32_t BaseBits, uint32_t SFixed) {
+  ScalarOps O;
+  return fastpowBits(O, BaseBits, SFixed);
+}
+
+float fastpow_fixed(float Base, uint32_t SFixed) {
+  return fromBits(fastpow_bits(toBits(Base), SFixed));
+}
+
+float fastpowf(float Base, float S) {
+  return fastpow_fixed(Base, fastpow_exponent_to_fixed(S));
+}
+
+} // extern "C"
