@@ -101,6 +101,11 @@ Decision decide(const PowCall &P, const TargetLibraryInfo &TLI,
 void lower(const PowCall &P, const Decision &D) {
   CallInst *CI = P.Call;
   IRBuilder<> B(CI);
+  if (D.S16 == 0) { // x^0 = 1 for every x, 0 included: nothing to compute.
+    CI->replaceAllUsesWith(ConstantFP::get(CI->getType(), 1.0));
+    CI->eraseFromParent();
+    return;
+  }
   Value *S16 = B.getInt32(D.S16);
   if (auto *VT = dyn_cast<VectorType>(CI->getType()))
     S16 = B.CreateVectorSplat(VT->getElementCount(), S16);

@@ -1,4 +1,5 @@
 find_package(GTest REQUIRED)
 add_executable(fastpow_runtime_tests RuntimeTest.cpp)
-target_link_libraries(fastpow_runtime_tests PRIVATE fastpow_runtime GTest::gtest_main)
+find_package(Threads REQUIRED)
+target_link_libraries(fastpow_runtime_tests PRIVATE fastpow_runtime GTest::gtest_main Threads::Threads)
 add_test(NAME runtime-unit COMMAND fastpow_runtime_tests)

@@ -1,0 +1,37 @@
+; Checks the call site already settles are left out of the sequence.
+; RUN: %fastpow-opt -passes=fastpow -S %s | FileCheck %s
+
+; The base is in [0.25, 0.5]: neither the x == 0 nor the x == 1 check.
+; CHECK-LABEL: @interior_base(
+; CHECK-NOT:   icmp eq i32
+; CHECK:       mul nuw i64
+; CHECK-NOT:   icmp eq i32
+; CHECK:       ret float
+define float @interior_base(float %x) {
+  %lo = call float @llvm.maxnum.f32(float %x, float 0.25)
+  %c = call float @llvm.minnum.f32(float %lo, float 0.5)
+  %r = call float @llvm.pow.f32(float %c, float 1.0e+01)
+  ret float %r
+}
+
+; [0, 1] needs both.
+; CHECK-LABEL: @full_range(
+; CHECK:       icmp eq i32 %{{.*}}, 1065353216
+; CHECK:       icmp eq i32 %{{.*}}, 0
+define float @full_range(float %x) {
+  %lo = call float @llvm.maxnum.f32(float %x, float 0.0)
+  %c = call float @llvm.minnum.f32(float %lo, float 1.0)
+  %r = call float @llvm.pow.f32(float %c, float 1.0e+01)
+  ret float %r
+}
+
+; s = 0 folds the whole sequence to 1.0, pow(0, 0) included.
+; CHECK-LABEL: @exponent_zero(
+; CHECK-NOT:   @llvm.pow
+; CHECK:       ret float 1.000000e+00
+define float @exponent_zero(float %x) {
+  %lo = call float @llvm.maxnum.f32(float %x, float 0.0)
+  %c = call float @llvm.minnum.f32(float %lo, float 1.0)
+  %r = call float @llvm.pow.f32(float %c, float 0.0)
+  ret float %r
+}

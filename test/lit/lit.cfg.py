@@ -1,0 +1,21 @@
+# lit configuration for Fastpow's IR and end-to-end tests.
+import os
+
+import lit.formats
+
+config.name = "Fastpow"
+config.test_format = lit.formats.ShTest(not config.use_lit_shell_false)
+config.suffixes = [".ll", ".c", ".cpp"]
+config.excludes = ["Inputs"]
+config.test_source_root = os.path.dirname(__file__)
+config.test_exec_root = config.fastpow_lit_obj_root
+
+config.environment["PATH"] = os.pathsep.join(
+    [config.llvm_tools_dir, config.environment.get("PATH", "")])
+
+config.substitutions.append(
+    ("%fastpow-opt", f"opt -load-pass-plugin={config.plugin}"))
+config.substitutions.append(
+    ("%clang-fastpow", f"clang {config.clang_plugin_flags}"))
+config.substitutions.append(("%plugin", config.plugin))
+config.available_features.add(f"llvm{config.llvm_major}")
