@@ -75,6 +75,11 @@ Decision decide(const PowCall &P, const TargetLibraryInfo &TLI,
     return Decision::leave("ExponentOutOfRange",
                            "the exponent is outside [0, 256), the 8.16 range");
 
+  // InstCombine rewrites these exactly and more cheaply (x, x * x).
+  if (Exponent == 1.0 || Exponent == 2.0)
+    return Decision::leave("ExactFormExists",
+                           "pow(x, 1) and pow(x, 2) are exact as x and x * x");
+
   FPRange Base = computeFPRange(P.base(), SQ.getWithInstruction(P.Call));
   if (!Base.inUnitInterval()) {
     SmallVector<StringRef, 3> Gaps;

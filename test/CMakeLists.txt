@@ -1,2 +1,4 @@
+find_package(Threads REQUIRED)
 add_subdirectory(unit)
 add_subdirectory(lit)
+add_subdirectory(exec)

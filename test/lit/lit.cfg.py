@@ -19,3 +19,6 @@ config.substitutions.append(
     ("%clang-fastpow", f"clang {config.clang_plugin_flags}"))
 config.substitutions.append(("%plugin", config.plugin))
 config.available_features.add(f"llvm{config.llvm_major}")
+import platform
+if platform.machine() in ("x86_64", "AMD64"):
+    config.available_features.add("x86_64")

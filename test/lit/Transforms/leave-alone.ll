@@ -126,3 +126,17 @@ define <vscale x 4 x float> @scalable(<vscale x 4 x float> %x) {
 
 ; CHECK: attributes #[[NOBUILTIN]] = { nobuiltin }
 declare float @powf(float, float)
+
+; REMARK: left 'llvm.pow.f32' alone: pow(x, 1) and pow(x, 2) are exact as x and x * x
+; REMARK: left 'llvm.pow.f32' alone: pow(x, 1) and pow(x, 2) are exact as x and x * x
+; CHECK-LABEL: @exact_forms(
+; CHECK:       call float @llvm.pow.f32(float %c, float 1.000000e+00)
+; CHECK:       call float @llvm.pow.f32(float %c, float 2.000000e+00)
+define float @exact_forms(float %x) {
+  %lo = call float @llvm.minnum.f32(float %x, float 1.0)
+  %c = call float @llvm.maxnum.f32(float %lo, float 0.0)
+  %a = call float @llvm.pow.f32(float %c, float 1.0)
+  %b = call float @llvm.pow.f32(float %c, float 2.0)
+  %s = fadd float %a, %b
+  ret float %s
+}

@@ -1,0 +1,19 @@
+// The emitted sequence is branch-free and leaves the loop to the vectorizer.
+// RUN: %clang-fastpow -O3 -mllvm -fast-specular -Rpass=loop-vectorize -S -emit-llvm -o - %s 2>%t.remarks | FileCheck %s
+// RUN: FileCheck --check-prefix=VEC %s < %t.remarks
+// REQUIRES: x86_64
+
+#include <math.h>
+
+static inline float clamp01(float x) { return fminf(fmaxf(x, 0.f), 1.f); }
+
+// VEC: remark: vectorized loop
+// CHECK-LABEL: @shade_row(
+// CHECK-NOT:   call {{.*}}@powf
+// CHECK:       mul {{.*}}<4 x i64> %{{.*}}, splat (i64 416154)
+// CHECK-NOT:   call {{.*}}@powf
+// CHECK:       ret void
+void shade_row(float *restrict out, const float *restrict in, int n) {
+  for (int i = 0; i < n; ++i)
+    out[i] = powf(clamp01(in[i]), 6.35f);
+}
