@@ -1,0 +1,100 @@
+//===- tools/bench/Bench.cpp - powf loop with and without -fast-specular ---===//
+//
+// Times out[i] = powf(clamp01(in[i]), 6.35f) over 4096 inputs, compiled by
+// clang with and without -fast-specular, at -O3 and -O3 -march=native, and
+// prints each fast variant's speed-up over the libm build of the same flags,
+// measured in this run.
+//
+//===----------------------------------------------------------------------===//
+
+#include "fastpow/fastpow.h"
+
+#include <benchmark/benchmark.h>
+
+#include <cstdio>
+#include <map>
+#include <random>
+#include <string>
+#include <vector>
+
+extern "C" {
+void libm_o3_specular(float *, const float *, int);
+void fast_o3_specular(float *, const float *, int);
+void libm_native_specular(float *, const float *, int);
+void fast_native_specular(float *, const float *, int);
+}
+
+namespace {
+
+constexpr int N = 4096;
+
+const std::vector<float> &inputs() {
+  static const std::vector<float> In = [] {
+    std::vector<float> V(N);
+    std::mt19937 Rng(1);
+    std::uniform_real_distribution<float> D(-0.2f, 1.2f); // Some clamping.
+    for (float &X : V)
+      X = D(Rng);
+    return V;
+  }();
+  return In;
+}
+
+void runLoop(benchmark::State &State, void (*Loop)(float *, const float *, int)) {
+  std::vector<float> Out(N);
+  for (auto _ : State) {
+    Loop(Out.data(), inputs().data(), N);
+    benchmark::DoNotOptimize(Out.data());
+    benchmark::ClobberMemory();
+  }
+  State.SetItemsProcessed(State.iterations() * N);
+}
+
+void runtimeReference(float *Out, const float *In, int Count) {
+  uint32_t S16 = fastpow_exponent_to_fixed(6.35f);
+  for (int I = 0; I < Count; ++I)
+    Out[I] = fastpow_fixed(In[I] < 0 ? 0 : In[I] > 1 ? 1 : In[I], S16);
+}
+
+/// Console output as usual, then the ratios of this run's timings.
+class RatioReporter : public benchmark::ConsoleReporter {
+public:
+  void ReportRuns(const std::vector<Run> &Runs) override {
+    ConsoleReporter::ReportRuns(Runs);
+    for (const Run &R : Runs)
+      if (R.run_type == Run::RT_Iteration && !R.error_occurred)
+        Seconds[R.benchmark_name()] = R.GetAdjustedCPUTime();
+  }
+  void Finalize() override {
+    ConsoleReporter::Finalize();
+    std::printf("\nspeed-up of -fast-specular (libm time / fast time, same run):\n");
+    ratio("-O3", "libm/O3", "fast/O3");
+    ratio("-O3 -march=native", "libm/O3-native", "fast/O3-native");
+    ratio("runtime reference (scalar call) vs -O3 libm", "libm/O3", "runtime/fastpow_fixed");
+  }
+
+private:
+  void ratio(const char *Label, const std::string &Base, const std::string &Fast) {
+    if (Seconds.count(Base) && Seconds.count(Fast) && Seconds[Fast] > 0)
+      std::printf("  %-45s %6.2fx\n", Label, Seconds[Base] / Seconds[Fast]);
+  }
+  std::map<std::string, double> Seconds;
+};
+
+} // namespace
+
+BENCHMARK_CAPTURE(runLoop, libm/O3, libm_o3_specular)->Name("libm/O3");
+BENCHMARK_CAPTURE(runLoop, fast/O3, fast_o3_specular)->Name("fast/O3");
+BENCHMARK_CAPTURE(runLoop, libm/O3-native, libm_native_specular)->Name("libm/O3-native");
+BENCHMARK_CAPTURE(runLoop, fast/O3-native, fast_native_specular)->Name("fast/O3-native");
+BENCHMARK_CAPTURE(runLoop, runtime, runtimeReference)->Name("runtime/fastpow_fixed");
+
+int main(int argc, char **argv) {
+  benchmark::Initialize(&argc, argv);
+  if (benchmark::ReportUnrecognizedArguments(argc, argv))
+    return 1;
+  RatioReporter Reporter;
+  benchmark::RunSpecifiedBenchmarks(&Reporter);
+  benchmark::Shutdown();
+  return 0;
+}
