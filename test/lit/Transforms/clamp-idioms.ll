@@ -137,7 +137,7 @@ join:
 ; Fixed-width vectors take the same sequence, lane-wise.
 ; CHECK-LABEL: @vector(
 ; CHECK:       bitcast <4 x float> %c to <4 x i32>
-; CHECK:       mul nuw <4 x i64> %{{.*}}, splat (i64 416154)
+; CHECK:       mul nuw <4 x i64> %{{.*}}, {{splat \(i64 416154\)|<i64 416154, i64 416154, i64 416154, i64 416154>}}
 ; CHECK-NOT:   call <4 x float> @llvm.pow
 ; CHECK:       bitcast <4 x i32> %{{.*}} to <4 x float>
 define <4 x float> @vector(<4 x float> %x) {

@@ -124,8 +124,6 @@ define <vscale x 4 x float> @scalable(<vscale x 4 x float> %x) {
   ret <vscale x 4 x float> %r
 }
 
-; CHECK: attributes #[[NOBUILTIN]] = { nobuiltin }
-declare float @powf(float, float)
 
 ; REMARK: left 'llvm.pow.f32' alone: pow(x, 1) and pow(x, 2) are exact as x and x * x
 ; REMARK: left 'llvm.pow.f32' alone: pow(x, 1) and pow(x, 2) are exact as x and x * x
@@ -140,3 +138,7 @@ define float @exact_forms(float %x) {
   %s = fadd float %a, %b
   ret float %s
 }
+
+declare float @powf(float, float)
+
+; CHECK: attributes #[[NOBUILTIN]] = { nobuiltin }

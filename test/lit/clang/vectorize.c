@@ -10,7 +10,7 @@ static inline float clamp01(float x) { return fminf(fmaxf(x, 0.f), 1.f); }
 // VEC: remark: vectorized loop
 // CHECK-LABEL: @shade_row(
 // CHECK-NOT:   call {{.*}}@powf
-// CHECK:       mul {{.*}}<4 x i64> %{{.*}}, splat (i64 416154)
+// CHECK:       mul {{.*}}<4 x i64> %{{.*}}, {{splat \(i64 416154\)|<i64 416154, i64 416154, i64 416154, i64 416154>}}
 // CHECK-NOT:   call {{.*}}@powf
 // CHECK:       ret void
 void shade_row(float *restrict out, const float *restrict in, int n) {
