@@ -27,6 +27,7 @@ FPRange FPRange::exactly(double V) {
     return R;
   R.Lo = R.Hi = V;
   R.MayBeNaN = false;
+  R.KnownNotSubnormal = V == 0.0 || std::fabs(V) >= 0x1p-126;
   return R;
 }
 
@@ -35,6 +36,7 @@ FPRange FPRange::unionWith(const FPRange &O) const {
   R.Lo = std::min(Lo, O.Lo);
   R.Hi = std::max(Hi, O.Hi);
   R.MayBeNaN = MayBeNaN || O.MayBeNaN;
+  R.KnownNotSubnormal = KnownNotSubnormal && O.KnownNotSubnormal;
   return R;
 }
 
@@ -43,6 +45,7 @@ FPRange FPRange::intersectWith(const FPRange &O) const {
   R.Lo = std::max(Lo, O.Lo);
   R.Hi = std::min(Hi, O.Hi);
   R.MayBeNaN = MayBeNaN && O.MayBeNaN;
+  R.KnownNotSubnormal = KnownNotSubnormal || O.KnownNotSubnormal;
   return R;
 }
 
@@ -139,6 +142,7 @@ static FPRange rangeOfIntrinsic(const IntrinsicInst *II,
     FPRange R;
     R.Lo = IsMax ? std::max(A.Lo, B.Lo) : std::min(A.Lo, B.Lo);
     R.Hi = IsMax ? std::max(A.Hi, B.Hi) : std::min(A.Hi, B.Hi);
+    R.KnownNotSubnormal = A.KnownNotSubnormal && B.KnownNotSubnormal;
     if (ID == Intrinsic::maximum || ID == Intrinsic::minimum) {
       R.MayBeNaN = A.MayBeNaN || B.MayBeNaN; // NaN propagates.
       return R;
@@ -148,9 +152,9 @@ static FPRange rangeOfIntrinsic(const IntrinsicInst *II,
     // as quiet outside constrained FP, and so does this analysis.)
     R.MayBeNaN = A.MayBeNaN && B.MayBeNaN;
     if (A.MayBeNaN)
-      R = R.unionWith(FPRange{B.Lo, B.Hi, R.MayBeNaN});
+      R = R.unionWith(FPRange{B.Lo, B.Hi, R.MayBeNaN, B.KnownNotSubnormal});
     if (B.MayBeNaN)
-      R = R.unionWith(FPRange{A.Lo, A.Hi, R.MayBeNaN});
+      R = R.unionWith(FPRange{A.Lo, A.Hi, R.MayBeNaN, A.KnownNotSubnormal});
     return R;
   }
   if (ID == Intrinsic::fabs) {
@@ -221,6 +225,7 @@ static FPRange rangeOf(const Value *V, const SimplifyQuery &SQ, unsigned Depth) 
     VT.Lo = 0.0;
   if (Known.isKnownNever(fcPosInf | fcPosNormal | fcPosSubnormal))
     VT.Hi = 0.0;
+  VT.KnownNotSubnormal = Known.isKnownNever(fcSubnormal);
   return R.intersectWith(VT);
 }
 

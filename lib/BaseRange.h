@@ -22,6 +22,9 @@ struct FPRange {
   double Lo = -std::numeric_limits<double>::infinity();
   double Hi = std::numeric_limits<double>::infinity();
   bool MayBeNaN = true;
+  /// Set when the value is known not to be subnormal beyond what [Lo, Hi]
+  /// says (nofpclass(sub), a denormal-flushing producer, ...).
+  bool KnownNotSubnormal = false;
 
   static FPRange exactly(double V);
   bool knownNonNegative() const { return !MayBeNaN && Lo >= 0.0; }
@@ -29,6 +32,10 @@ struct FPRange {
   bool inUnitInterval() const { return knownNonNegative() && knownAtMostOne(); }
   bool mayBeZero() const { return Lo <= 0.0; }
   bool mayBeOne() const { return Hi >= 1.0; }
+  /// Only positive subnormals matter: the base is also known >= 0.
+  bool mayBeSubnormal() const {
+    return !KnownNotSubnormal && Lo < 0x1p-126 && Hi > 0.0;
+  }
 
   FPRange unionWith(const FPRange &O) const;
   FPRange intersectWith(const FPRange &O) const;

@@ -97,6 +97,7 @@ Decision decide(const PowCall &P, const TargetLibraryInfo &TLI,
   Decision D;
   D.Exponent = Exponent;
   D.S16 = exponentToFixed(*S);
+  D.Facts.BaseMayBeSubnormal = Base.mayBeSubnormal();
   D.Facts.BaseMayBeZero = Base.mayBeZero();
   D.Facts.BaseMayBeOne = Base.mayBeOne();
   D.Facts.ExponentMayBeZero = D.S16 == 0;

@@ -54,6 +54,19 @@ public:
   Wide lshrWide(Wide A, unsigned N) { return B.CreateLShr(A, N); }
   Bool ultWide(Wide A, Wide C) { return B.CreateICmpULT(A, C); }
   Word trunc(Wide A) { return B.CreateTrunc(A, WordTy); }
+  llvm::Value *name(llvm::Value *V, const char *Name) {
+    if (llvm::isa<llvm::Instruction>(V))
+      V->setName(Name);
+    return V;
+  }
+  Word intToFloatBits(Word A) {
+    // The operand is below 2^31, so the signed conversion (one instruction
+    // on most targets) is exact where the datapath uses it.
+    llvm::Type *FloatTy = llvm::Type::getFloatTy(WordTy->getContext());
+    if (auto *VT = llvm::dyn_cast<llvm::VectorType>(WordTy))
+      FloatTy = llvm::VectorType::get(FloatTy, VT->getElementCount());
+    return B.CreateBitCast(B.CreateSIToFP(A, FloatTy), WordTy);
+  }
 
 private:
   llvm::IRBuilderBase &B;

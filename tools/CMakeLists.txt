@@ -14,6 +14,7 @@ endfunction()
 set(FASTPOW_HAVE_COMPILE_KERNEL ON PARENT_SCOPE)
 
 add_subdirectory(demo)
+add_subdirectory(accuracy)
 if(FASTPOW_BUILD_BENCHMARKS)
   add_subdirectory(bench)
 endif()

@@ -7,8 +7,11 @@
 // the same function by construction; tests then prove it bit for bit.
 //
 // An Ops backend provides the types Word (32-bit lane), Wide (64-bit lane),
-// Bool, and: lit, litWide, add, sub, band, bor, lshr, shl, lshrVar, umin,
-// ult, eq, select, mulWide, lshrWide, ultWide, trunc. Arithmetic wraps
+// Bool, and: lit, litWide, add, sub, band, bor, lshr, shl, lshrVar, shlVar,
+// umin, ult, eq, select, mulWide, lshrWide, ultWide, trunc, and
+// intToFloatBits (the bits of a non-negative int converted to float, exact
+// below 2^24), and name (labels a value for IR readers; returns it).
+// Arithmetic wraps
 // modulo 2^32 (2^64 for Wide), shift amounts are always below the width.
 //
 // See docs/DESIGN.md for the derivation of every constant from the paper.
@@ -28,6 +31,10 @@ constexpr uint32_t FracMask = 0x007FFFFFu;
 constexpr uint32_t MagMask = 0x7FFFFFFFu;
 constexpr uint32_t OneBits = 0x3F800000u; // 1.0f
 constexpr uint32_t Bias = 127;
+constexpr uint32_t MinNormalBits = 0x00800000u; // 2^-126
+// -log2(2^-149): a subnormal's integer mantissa m gives -log2 x =
+// 149 - log2 m, in 8.23 (at most 149, so 8.16 still holds it in 24 bits).
+constexpr uint32_t SubnormalLog = 149u << 23;
 
 // The two MSBs of a 23-bit fraction pick one of three segments (Fig. 5):
 // [0, 0.25), [0.25, 0.75), [0.75, 1).
@@ -68,6 +75,7 @@ constexpr uint32_t FixedMax = 0x00FFFFFFu;
 /// What a call site already knows; a false field lets the emitted code omit
 /// the check for that case. The reference always uses the defaults.
 struct SiteFacts {
+  bool BaseMayBeSubnormal = true;
   bool BaseMayBeZero = true;
   bool BaseMayBeOne = true;
   bool ExponentMayBeZero = true;
@@ -96,23 +104,36 @@ template <class Ops>
 typename Ops::Word fastpowBits(Ops &O, typename Ops::Word X,
                                typename Ops::Word S16,
                                const SiteFacts &F = SiteFacts()) {
-  auto Mag = O.band(X, O.lit(k::MagMask));
-  auto Frac = O.band(X, O.lit(k::FracMask));
+  auto Mag = O.name(O.band(X, O.lit(k::MagMask)), "fastpow.mag");
+
+  // The paper's unit takes normal numbers. A subnormal x = m * 2^-149 is
+  // renormalized as the float m (exact), whose -log2 is 149 less.
+  auto Normal = Mag;
+  auto ExtraLog = O.lit(0);
+  if (F.BaseMayBeSubnormal) {
+    auto IsSubnormal = O.ult(Mag, O.lit(k::MinNormalBits));
+    Normal = O.name(O.select(IsSubnormal, O.intToFloatBits(Mag), Mag),
+                    "fastpow.normal");
+    ExtraLog = O.select(IsSubnormal, O.lit(k::SubnormalLog), O.lit(0));
+  }
+  auto Frac = O.name(O.band(Normal, O.lit(k::FracMask)), "fastpow.frac");
 
   // -log2(x) in 8.23 (Eq. 6), truncated to 8.16 for the multiplier.
-  auto NegLog = threeSegments(O, O.sub(O.lit(0), Mag), Frac, k::LogK0,
-                              k::LogK1, k::LogK2);
+  auto NegLog = O.name(threeSegments(O, O.sub(ExtraLog, Normal), Frac,
+                                     k::LogK0, k::LogK1, k::LogK2),
+                       "fastpow.neglog");
   auto NegLog16 = O.lshr(NegLog, k::LogToFixedShift);
 
   // s * -log2(x) = n + y in 16.23 (the 24x24 multiplier, shifted by 9).
-  auto Product = O.mulWide(NegLog16, S16);
+  auto Product = O.name(O.mulWide(NegLog16, S16), "fastpow.product");
   auto Underflow = O.ultWide(O.litWide(k::UnderflowProduct - 1), Product);
   auto Scaled = O.trunc(O.lshrWide(Product, k::ProductShift));
 
   // x^s = 2^-(n+1) * 2^eta with eta = 1 - y formed by inverting y (Eq. 7).
   auto Y = O.band(Scaled, O.lit(k::FracMask));
-  auto Eta = O.sub(O.lit(k::FracMask), Y);
-  auto Mantissa = threeSegments(O, Eta, Eta, k::ExpK0, k::ExpK1, k::ExpK2);
+  auto Eta = O.name(O.sub(O.lit(k::FracMask), Y), "fastpow.eta");
+  auto Mantissa = O.name(threeSegments(O, Eta, Eta, k::ExpK0, k::ExpK1, k::ExpK2),
+                         "fastpow.mantissa");
   // Biased exponent 126 - n in bits 30..23; n << 23 is Scaled - Y.
   auto Result = O.add(O.sub(O.lit(k::ExpBase), O.sub(Scaled, Y)), Mantissa);
   Result = O.select(Underflow, O.lit(0), Result);

@@ -9,6 +9,7 @@
 #define FASTPOW_SCALAROPS_H
 
 #include <cstdint>
+#include <cstring>
 
 namespace fastpow {
 
@@ -35,6 +36,14 @@ struct ScalarOps {
   static Wide lshrWide(Wide A, unsigned N) { return A >> N; }
   static Bool ultWide(Wide A, Wide B) { return A < B; }
   static Word trunc(Wide A) { return Word(A); }
+  static Word name(Word A, const char *) { return A; }
+  static Wide name(Wide A, const char *) { return A; }
+  static Word intToFloatBits(Word A) {
+    float F = float(int32_t(A));
+    Word B;
+    std::memcpy(&B, &F, sizeof B);
+    return B;
+  }
 };
 
 } // namespace fastpow

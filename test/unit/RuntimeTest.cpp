@@ -274,3 +274,26 @@ TEST(Accuracy, Exponent635OverEveryFloat) {
 }
 
 } // namespace
+
+namespace {
+
+TEST(Accuracy, SubnormalBasesAreRenormalized) {
+  // Every subnormal base, for the small exponents where a subnormal's
+  // x^s is far from 0 (at s = 0.01, (2^-149)^s = 0.36).
+  for (float S : {0.0005f, 0.003f, 0.0105f, 0.05f, 0.5f, 1.0f}) {
+    double Worst = 0;
+    for (uint32_t B = 1; B < k::MinNormalBits; ++B) {
+      float X = floatOf(B);
+      Worst = std::max(Worst, std::fabs(double(fastpowf(X, S)) -
+                                        std::pow(double(X), double(S))));
+    }
+    EXPECT_LE(Worst, k::MaxAbsError) << "s = " << S;
+  }
+  // The smallest subnormal: -log2 is exactly 149.
+  ScalarOps O;
+  EXPECT_EQ(fastpowBits(O, 1u, 0x10000u), 0u); // 2^-149 underflows at s = 1.
+  float Root = fastpow_fixed(floatOf(1), 0x100); // s = 2^-8: 2^-0.582
+  EXPECT_NEAR(Root, std::pow(2.0, -149.0 / 256), 0.01);
+}
+
+} // namespace

@@ -5,26 +5,39 @@
 ; 6.35f = 0x4019666660000000; in 8.16 it is 416154.
 
 ; CHECK-LABEL: @min_then_max(
-; CHECK:       %[[BITS:.*]] = bitcast float %c to i32
-; CHECK:       %[[MAG:.*]] = and i32 %[[BITS]], 2147483647
-; CHECK:       %[[FRAC:.*]] = and i32 %[[BITS]], 8388607
-; CHECK:       lshr i32 %[[FRAC]], 2
-; CHECK:       icmp ult i32 %[[FRAC]], 2097152
-; CHECK:       icmp ult i32 6291455, %[[FRAC]]
+; CHECK:       %fastpow.x = bitcast float %c to i32
+; CHECK-NEXT:  %fastpow.mag = and i32 %fastpow.x, 2147483647
+; Subnormals are renormalized through sitofp; their -log2 gains 149.
+; CHECK-NEXT:  %[[SUB:.*]] = icmp ult i32 %fastpow.mag, 8388608
+; CHECK:       %fastpow.normal = select i1 %[[SUB]]
+; CHECK-NEXT:  select i1 %[[SUB]], i32 1249902592, i32 0
+; CHECK-NEXT:  %fastpow.frac = and i32 %fastpow.normal, 8388607
+; Eq. 6: segments by the fraction's two MSBs; 7F.0, 7E.F, 7E.C in 8.23.
+; CHECK:       lshr i32 %fastpow.frac, 2
+; CHECK-NEXT:  icmp ult i32 %fastpow.frac, 2097152
+; CHECK-NEXT:  icmp ult i32 6291455, %fastpow.frac
 ; CHECK:       select i1 %{{.*}}, i32 1063256064, i32 1064828928
-; CHECK:       select i1 %{{.*}}, i32 1065353216, i32 %{{.*}}
-; CHECK:       %[[LOG16:.*]] = lshr i32 %{{.*}}, 7
-; CHECK:       %[[WIDE:.*]] = zext i32 %[[LOG16]] to i64
-; CHECK:       %[[PROD:.*]] = mul nuw i64 %[[WIDE]], 416154
-; CHECK:       %[[UNDER:.*]] = icmp ult i64 541165879295, %[[PROD]]
-; CHECK:       lshr i64 %[[PROD]], 9
+; CHECK-NEXT:  select i1 %{{.*}}, i32 1065353216, i32 %{{.*}}
+; CHECK:       %fastpow.neglog = add i32
+; The 24x24 multiply by 6.35 in 8.16, and the underflow test n >= 126.
+; CHECK-NEXT:  %[[LOG16:.*]] = lshr i32 %fastpow.neglog, 7
+; CHECK-NEXT:  %[[WIDE:.*]] = zext i32 %[[LOG16]] to i64
+; CHECK-NEXT:  %fastpow.product = mul nuw i64 %[[WIDE]], 416154
+; CHECK-NEXT:  %[[UNDER:.*]] = icmp ult i64 541165879295, %fastpow.product
+; CHECK-NEXT:  lshr i64 %fastpow.product, 9
+; Eq. 9 on eta = ~y; constants 0, 0.9375 - 1, 0.75 - 1.
+; CHECK:       %fastpow.eta = sub i32 8388607, %{{.*}}
 ; CHECK:       select i1 %{{.*}}, i32 -2097152, i32 -524288
+; CHECK:       %fastpow.mantissa = add i32
+; CHECK:       sub i32 1056964608, %{{.*}}
 ; CHECK:       select i1 %[[UNDER]], i32 0, i32
-; CHECK:       icmp eq i32 %[[BITS]], 1065353216
-; CHECK:       icmp eq i32 %[[MAG]], 0
-; CHECK:       %r = bitcast i32 %{{.*}} to float
-; CHECK-NOT:   call float @llvm.pow
-; CHECK:       ret float %r
+; Saturation: x == 1 gives 1, x == +-0 gives 0 (s is a nonzero constant).
+; CHECK-NEXT:  icmp eq i32 %fastpow.x, 1065353216
+; CHECK-NEXT:  select i1 %{{.*}}, i32 1065353216, i32
+; CHECK-NEXT:  icmp eq i32 %fastpow.mag, 0
+; CHECK-NEXT:  select i1 %{{.*}}, i32 0, i32
+; CHECK-NEXT:  %r = bitcast i32 %{{.*}} to float
+; CHECK-NEXT:  ret float %r
 define float @min_then_max(float %x) {
   %lo = call float @llvm.minnum.f32(float %x, float 1.0)
   %c = call float @llvm.maxnum.f32(float %lo, float 0.0)

@@ -1,8 +1,10 @@
 ; Checks the call site already settles are left out of the sequence.
 ; RUN: %fastpow-opt -passes=fastpow -S %s | FileCheck %s
 
-; The base is in [0.25, 0.5]: neither the x == 0 nor the x == 1 check.
+; The base is in [0.25, 0.5]: no subnormal renormalization, and neither the
+; x == 0 nor the x == 1 check.
 ; CHECK-LABEL: @interior_base(
+; CHECK-NOT:   sitofp
 ; CHECK-NOT:   icmp eq i32
 ; CHECK:       mul nuw i64
 ; CHECK-NOT:   icmp eq i32
@@ -14,8 +16,14 @@ define float @interior_base(float %x) {
   ret float %r
 }
 
-; [0, 1] needs both.
+; [0, 1] needs all three.
 ; CHECK-LABEL: @full_range(
+; CHECK:       %[[MAG:.*]] = and i32 %{{.*}}, 2147483647
+; CHECK:       %[[SUB:.*]] = icmp ult i32 %[[MAG]], 8388608
+; CHECK:       %[[AS_FLOAT:.*]] = sitofp i32 %[[MAG]] to float
+; CHECK:       %[[NORM_BITS:.*]] = bitcast float %[[AS_FLOAT]] to i32
+; CHECK:       select i1 %[[SUB]], i32 %[[NORM_BITS]], i32 %[[MAG]]
+; CHECK:       select i1 %[[SUB]], i32 1249902592, i32 0
 ; CHECK:       icmp eq i32 %{{.*}}, 1065353216
 ; CHECK:       icmp eq i32 %{{.*}}, 0
 define float @full_range(float %x) {
@@ -33,5 +41,17 @@ define float @exponent_zero(float %x) {
   %lo = call float @llvm.maxnum.f32(float %x, float 0.0)
   %c = call float @llvm.minnum.f32(float %lo, float 1.0)
   %r = call float @llvm.pow.f32(float %c, float 0.0)
+  ret float %r
+}
+
+; nofpclass(sub) drops the renormalization even where the range allows
+; subnormals.
+; CHECK-LABEL: @no_subnormals(
+; CHECK-NOT:   sitofp
+; CHECK:       ret float
+define float @no_subnormals(float nofpclass(sub) %x) {
+  %lo = call float @llvm.maxnum.f32(float %x, float 0.0)
+  %c = call float @llvm.minnum.f32(float %lo, float 1.0)
+  %r = call float @llvm.pow.f32(float %c, float 1.0e+01)
   ret float %r
 }
