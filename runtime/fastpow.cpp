@@ -8,27 +8,15 @@
 #include "fastpow/Datapath.h"
 #include "fastpow/ScalarOps.h"
 
-#include <cstring>
+#include "fastpow/FloatBits.h"
 
 using namespace fastpow;
-
-static uint32_t toBits(float F) {
-  uint32_t B;
-  std::memcpy(&B, &F, sizeof B);
-  return B;
-}
-
-static float fromBits(uint32_t B) {
-  float F;
-  std::memcpy(&F, &B, sizeof F);
-  return F;
-}
 
 extern "C" {
 
 uint32_t fastpow_exponent_to_fixed(float S) {
   ScalarOps O;
-  return exponentToFixed(O, toBits(S));
+  return exponentToFixed(O, bitsOf(S));
 }
 
 int fastpow_exponent_in_range(float S) { return S >= 0.0f && S < 256.0f; }
@@ -39,11 +27,13 @@ uint32_t fastpow_bits(uint32_t BaseBits, uint32_t SFixed) {
 }
 
 float fastpow_fixed(float Base, uint32_t SFixed) {
-  return fromBits(fastpow_bits(toBits(Base), SFixed));
+  return floatOf(fastpow_bits(bitsOf(Base), SFixed));
 }
 
 float fastpowf(float Base, float S) {
   return fastpow_fixed(Base, fastpow_exponent_to_fixed(S));
 }
+
+double fastpow_max_abs_error(void) { return k::MaxAbsError; }
 
 } // extern "C"

@@ -8,8 +8,9 @@
 #ifndef FASTPOW_SCALAROPS_H
 #define FASTPOW_SCALAROPS_H
 
+#include "fastpow/FloatBits.h"
+
 #include <cstdint>
-#include <cstring>
 
 namespace fastpow {
 
@@ -38,12 +39,7 @@ struct ScalarOps {
   static Word trunc(Wide A) { return Word(A); }
   static Word name(Word A, const char *) { return A; }
   static Wide name(Wide A, const char *) { return A; }
-  static Word intToFloatBits(Word A) {
-    float F = float(int32_t(A));
-    Word B;
-    std::memcpy(&B, &F, sizeof B);
-    return B;
-  }
+  static Word intToFloatBits(Word A) { return bitsOf(float(int32_t(A))); }
 };
 
 } // namespace fastpow

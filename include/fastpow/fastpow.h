@@ -34,8 +34,11 @@ float fastpowf(float base, float s);
 /* The same functions on raw IEEE bits, for exhaustive tests. */
 uint32_t fastpow_bits(uint32_t base_bits, uint32_t s_fixed);
 
-/* The paper's maximum absolute error, and the one measured for this
- * implementation (see docs/ACCURACY.md for the grid). */
+/* The largest |fastpowf(x, s) - pow(x, s)| for x in [0, 1], s in [0, 256),
+ * as measured in docs/ACCURACY.md; the pass's remarks quote the same bound. */
+double fastpow_max_abs_error(void);
+
+/* The maximum absolute error the paper reports, on its own grid. */
 #define FASTPOW_PAPER_MAX_ABS_ERROR 0.019217
 
 #ifdef __cplusplus

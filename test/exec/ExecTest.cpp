@@ -9,6 +9,7 @@
 //===----------------------------------------------------------------------===//
 
 #include "fastpow/fastpow.h"
+#include "fastpow/FloatBits.h"
 
 #include <algorithm>
 #include <cmath>
@@ -32,6 +33,9 @@ EXPONENTS(DECLARE)
 float fast_clamp(float);
 }
 
+using fastpow::bitsOf;
+using fastpow::floatOf;
+
 namespace {
 
 using Scalar = float (*)(float);
@@ -47,18 +51,6 @@ struct Kernel {
 const Kernel Kernels[] = {
 #define ENTRY(name, s) {#name, s, fast_##name, libm_##name, fast_row_##name, libm_row_##name},
     EXPONENTS(ENTRY)};
-
-uint32_t bitsOf(float F) {
-  uint32_t B;
-  std::memcpy(&B, &F, sizeof B);
-  return B;
-}
-
-float floatOf(uint32_t B) {
-  float F;
-  std::memcpy(&F, &B, sizeof F);
-  return F;
-}
 
 // The kernels' own clamp, compiled by clang as they are.
 float clamp01(float D) { return fast_clamp(D); }
@@ -161,7 +153,7 @@ void checkApproximationIsInUse(const Kernel &K) {
   }
   std::printf("     max abs error vs double pow over (0, 1), %-6s %.6f\n",
               K.Name, Worst);
-  bool OK = Worst <= 0.0197 && (K.S == 0 || Worst > 1e-4);
+  bool OK = Worst <= fastpow_max_abs_error() && (K.S == 0 || Worst > 1e-4);
   check(OK, "error bound, not libm", K, 0x3F800000 / 61, 0, float(Worst), 0);
 }
 

@@ -9,6 +9,7 @@
 #include "fastpow/Datapath.h"
 #include "fastpow/ScalarOps.h"
 #include "fastpow/fastpow.h"
+#include "fastpow/FloatBits.h"
 
 #include <gtest/gtest.h>
 
@@ -24,18 +25,6 @@
 using namespace fastpow;
 
 namespace {
-
-uint32_t bitsOf(float F) {
-  uint32_t B;
-  std::memcpy(&B, &F, sizeof B);
-  return B;
-}
-
-float floatOf(uint32_t B) {
-  float F;
-  std::memcpy(&F, &B, sizeof F);
-  return F;
-}
 
 // Eq. 6 as printed: a segment constant (with the +0.000002H/+0.000004H
 // carries, in units of 2^-23 = 0.000002H) plus the one's complements of
