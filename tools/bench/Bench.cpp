@@ -61,9 +61,14 @@ class RatioReporter : public benchmark::ConsoleReporter {
 public:
   void ReportRuns(const std::vector<Run> &Runs) override {
     ConsoleReporter::ReportRuns(Runs);
-    for (const Run &R : Runs)
-      if (R.run_type == Run::RT_Iteration && !R.error_occurred)
-        Seconds[R.benchmark_name()] = R.GetAdjustedCPUTime();
+    // One time per benchmark: the single run, or the median of repetitions.
+    for (const Run &R : Runs) {
+      if (R.error_occurred)
+        continue;
+      bool Median = R.run_type == Run::RT_Aggregate && R.aggregate_name == "median";
+      if (R.run_type == Run::RT_Iteration || Median)
+        Seconds[R.run_name.str()] = R.GetAdjustedCPUTime();
+    }
   }
   void Finalize() override {
     ConsoleReporter::Finalize();
