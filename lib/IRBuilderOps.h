@@ -37,6 +37,12 @@ public:
   Word sub(Word A, Word C) { return B.CreateSub(A, C); }
   Word band(Word A, Word C) { return B.CreateAnd(A, C); }
   Word bor(Word A, Word C) { return B.CreateOr(A, C); }
+  Word bxor(Word A, Word C) { return B.CreateXor(A, C); }
+  Word ashr(Word A, unsigned N) { return B.CreateAShr(A, N); }
+  Bool andB(Bool A, Bool C) { return B.CreateAnd(A, C); }
+  Bool orB(Bool A, Bool C) { return B.CreateOr(A, C); }
+  Bool xorB(Bool A, Bool C) { return B.CreateXor(A, C); }
+  Bool notB(Bool A) { return B.CreateNot(A); }
   Word lshr(Word A, unsigned N) { return B.CreateLShr(A, N); }
   Word shl(Word A, unsigned N) { return B.CreateShl(A, N); }
   Word lshrVar(Word A, Word N) { return B.CreateLShr(A, N); }
@@ -62,13 +68,22 @@ public:
   Word intToFloatBits(Word A) {
     // The operand is below 2^31, so the signed conversion (one instruction
     // on most targets) is exact where the datapath uses it.
-    llvm::Type *FloatTy = llvm::Type::getFloatTy(WordTy->getContext());
-    if (auto *VT = llvm::dyn_cast<llvm::VectorType>(WordTy))
-      FloatTy = llvm::VectorType::get(FloatTy, VT->getElementCount());
-    return B.CreateBitCast(B.CreateSIToFP(A, FloatTy), WordTy);
+    return B.CreateBitCast(B.CreateSIToFP(A, floatTy()), WordTy);
+  }
+  Word recipBits(Word A) {
+    llvm::Value *One = llvm::ConstantFP::get(floatTy(), 1.0);
+    return B.CreateBitCast(B.CreateFDiv(One, B.CreateBitCast(A, floatTy())),
+                           WordTy);
   }
 
 private:
+  llvm::Type *floatTy() const {
+    llvm::Type *FloatTy = llvm::Type::getFloatTy(WordTy->getContext());
+    if (auto *VT = llvm::dyn_cast<llvm::VectorType>(WordTy))
+      return llvm::VectorType::get(FloatTy, VT->getElementCount());
+    return FloatTy;
+  }
+
   llvm::IRBuilderBase &B;
   llvm::Type *WordTy;
   llvm::Type *WideTy;

@@ -5,10 +5,13 @@
 //===----------------------------------------------------------------------===//
 
 #include "fastpow/fastpow.h"
+#include "fastpow/Chain.h"
 #include "fastpow/Datapath.h"
 #include "fastpow/ScalarOps.h"
 
 #include "fastpow/FloatBits.h"
+
+#include <cstring>
 
 using namespace fastpow;
 
@@ -32,6 +35,45 @@ float fastpow_fixed(float Base, uint32_t SFixed) {
 
 float fastpowf(float Base, float S) {
   return fastpow_fixed(Base, fastpow_exponent_to_fixed(S));
+}
+
+uint32_t fastpow_exponent_to_fixed_wide(float S) {
+  ScalarOps O;
+  return exponentToFixed(O, bitsOf(S), WideCore.FixedMax);
+}
+
+uint32_t fastpow_wide_bits(uint32_t BaseBits, uint32_t SFixedWide) {
+  ScalarOps O;
+  return fastpowBits(O, BaseBits, SFixedWide, SiteFacts(), WideCore);
+}
+
+float fastpowf_wide(float Base, float S) {
+  return floatOf(fastpow_wide_bits(bitsOf(Base), fastpow_exponent_to_fixed_wide(S)));
+}
+
+double fastpow_f64_fixed(double Base, uint32_t SFixed) {
+  uint64_t Bits;
+  std::memcpy(&Bits, &Base, sizeof Bits);
+  ScalarOps O;
+  return double(floatOf(fastpowDoubleBits(O, uint32_t(Bits >> 32),
+                                          uint32_t(Bits), SFixed)));
+}
+
+double fastpow_f64(double Base, double S) {
+  return fastpow_f64_fixed(Base, fastpow_exponent_to_fixed(float(S)));
+}
+
+float fastpowf_total(float X, float S) {
+  ScalarOps O;
+  return floatOf(fastpowTotalBits(O, bitsOf(X), bitsOf(S)));
+}
+
+float fastpow_chain_f32(float X, unsigned N) {
+  return N ? powByChain(X, N, [](float A, float B) { return A * B; }) : 1.0f;
+}
+
+double fastpow_chain_f64(double X, unsigned N) {
+  return N ? powByChain(X, N, [](double A, double B) { return A * B; }) : 1.0;
 }
 
 double fastpow_max_abs_error(void) { return k::MaxAbsError; }

@@ -8,9 +8,10 @@
 //
 // An Ops backend provides the types Word (32-bit lane), Wide (64-bit lane),
 // Bool, and: lit, litWide, add, sub, band, bor, lshr, shl, lshrVar, shlVar,
-// umin, ult, eq, select, mulWide, lshrWide, ultWide, trunc, and
-// intToFloatBits (the bits of a non-negative int converted to float, exact
-// below 2^24), and name (labels a value for IR readers; returns it).
+// bxor, ashr, umin, ult, eq, select, andB, orB, xorB, notB (on Bools), mulWide,
+// lshrWide, ultWide, trunc, intToFloatBits (the bits of a non-negative int
+// converted to float, exact below 2^24), recipBits (the bits of 1.0f / x),
+// and name (labels a value for IR readers; returns it).
 // Arithmetic wraps
 // modulo 2^32 (2^64 for Wide), shift amounts are always below the width.
 //
@@ -49,11 +50,9 @@ constexpr uint32_t LogK0 = Bias << 23;                 // 7F.000000H
 constexpr uint32_t LogK1 = (Bias << 23) - (1u << 19);  // 7E.F00000H
 constexpr uint32_t LogK2 = (Bias << 23) - (1u << 21);  // 7E.C00000H
 
-// 8.23 -> 8.16 before the 24x24 multiply, and the 16.32 product -> 16.23.
-constexpr unsigned LogToFixedShift = 7;
-constexpr unsigned ProductShift = 9;
-// An integer part n >= 126 makes the biased exponent 126 - n non-positive:
-// the result underflows to 0 (this subsumes the paper's 8-bit saturation).
+// An integer part n >= 126 of s * -log2(x) makes the biased exponent
+// 126 - n non-positive: the result underflows to 0 (this subsumes the
+// paper's 8-bit saturation). See Core for the multiplier's formats.
 constexpr uint64_t UnderflowProduct = uint64_t(126) << 32;
 constexpr uint32_t ExpBase = 126u << 23;
 
@@ -67,14 +66,14 @@ constexpr uint32_t ExpK2 = 0u - 0x200000u;
 // the grid in docs/ACCURACY.md (the paper reports 0.019217 on its own grid).
 constexpr double MaxAbsError = 0.0197;
 
-// The exponent register: 8.16 fixed point, 24 bits.
-constexpr unsigned FixedFracBits = 16;
-constexpr uint32_t FixedMax = 0x00FFFFFFu;
 } // namespace k
 
 /// What a call site already knows; a false field lets the emitted code omit
 /// the check for that case. The reference always uses the defaults.
 struct SiteFacts {
+  bool BaseMayBeNegative = true; // Only the total form looks at these three.
+  bool BaseMayBeAboveOne = true; // |x| > 1, infinities included.
+  bool BaseMayBeNaN = true;
   bool BaseMayBeSubnormal = true;
   bool BaseMayBeZero = true;
   bool BaseMayBeOne = true;
@@ -97,15 +96,22 @@ typename Ops::Word threeSegments(Ops &O, typename Ops::Word V,
   return O.add(O.add(V, Slope), Offset);
 }
 
-/// The Fastpow datapath: bits of x^s for x in [0, 1] (as float bits, -0
-/// included) and s in 8.16 fixed point. Total on all inputs: every integer
-/// operation is defined, so any two backends agree on every bit pattern.
-template <class Ops>
-typename Ops::Word fastpowBits(Ops &O, typename Ops::Word X,
-                               typename Ops::Word S16,
-                               const SiteFacts &F = SiteFacts()) {
-  auto Mag = O.name(O.band(X, O.lit(k::MagMask)), "fastpow.mag");
+/// The multiplier: the paper's 24x24 one (8.16 log times an 8.16 exponent,
+/// s < 256), or a wide one (the full 8.23 log times a 16.16 exponent,
+/// s < 65536) for exponents beyond 8 integer bits. Both yield n + y in 16.23.
+struct Core {
+  unsigned LogShift;     // 8.23 log -> multiplier input.
+  unsigned ProductShift; // Product -> 16.23.
+  uint32_t FixedMax;     // Largest exponent register value.
+  double ExponentLimit;  // Exponents below this fit the register.
+};
+constexpr Core PaperCore{7, 9, 0x00FFFFFFu, 256.0};
+constexpr Core WideCore{0, 16, 0xFFFFFFFFu, 65536.0};
 
+/// -log2(x) in 8.23 for the magnitude bits of a float in [0, 1] (Eq. 6).
+template <class Ops>
+typename Ops::Word negLogOfFloat(Ops &O, typename Ops::Word Mag,
+                                 const SiteFacts &F) {
   // The paper's unit takes normal numbers. A subnormal x = m * 2^-149 is
   // renormalized as the float m (exact), whose -log2 is 149 less.
   auto Normal = Mag;
@@ -117,57 +123,192 @@ typename Ops::Word fastpowBits(Ops &O, typename Ops::Word X,
     ExtraLog = O.select(IsSubnormal, O.lit(k::SubnormalLog), O.lit(0));
   }
   auto Frac = O.name(O.band(Normal, O.lit(k::FracMask)), "fastpow.frac");
+  return O.name(threeSegments(O, O.sub(ExtraLog, Normal), Frac, k::LogK0,
+                              k::LogK1, k::LogK2),
+                "fastpow.neglog");
+}
 
-  // -log2(x) in 8.23 (Eq. 6), truncated to 8.16 for the multiplier.
-  auto NegLog = O.name(threeSegments(O, O.sub(ExtraLog, Normal), Frac,
-                                     k::LogK0, k::LogK1, k::LogK2),
-                       "fastpow.neglog");
-  auto NegLog16 = O.lshr(NegLog, k::LogToFixedShift);
-
-  // s * -log2(x) = n + y in 16.23 (the 24x24 multiplier, shifted by 9).
-  auto Product = O.name(O.mulWide(NegLog16, S16), "fastpow.product");
-  auto Underflow = O.ultWide(O.litWide(k::UnderflowProduct - 1), Product);
-  auto Scaled = O.trunc(O.lshrWide(Product, k::ProductShift));
+/// 2^-(s * L): the multiply, then 2^eta rebuilt into exponent and mantissa
+/// fields (Eq. 7 to 10); 0 where the result has no normal encoding.
+template <class Ops>
+typename Ops::Word powOfNegLog(Ops &O, typename Ops::Word LogIn,
+                               typename Ops::Word S, const Core &C) {
+  // s * -log2(x) = n + y in 16.23.
+  auto Product = O.name(O.mulWide(LogIn, S), "fastpow.product");
+  uint64_t UnderflowAt = uint64_t(126) << (23 + C.ProductShift);
+  auto Underflow = O.ultWide(O.litWide(UnderflowAt - 1), Product);
+  auto Scaled = O.trunc(O.lshrWide(Product, C.ProductShift));
 
   // x^s = 2^-(n+1) * 2^eta with eta = 1 - y formed by inverting y (Eq. 7).
   auto Y = O.band(Scaled, O.lit(k::FracMask));
   auto Eta = O.name(O.sub(O.lit(k::FracMask), Y), "fastpow.eta");
-  auto Mantissa = O.name(threeSegments(O, Eta, Eta, k::ExpK0, k::ExpK1, k::ExpK2),
-                         "fastpow.mantissa");
+  auto Mantissa = O.name(
+      threeSegments(O, Eta, Eta, k::ExpK0, k::ExpK1, k::ExpK2), "fastpow.mantissa");
   // Biased exponent 126 - n in bits 30..23; n << 23 is Scaled - Y.
   auto Result = O.add(O.sub(O.lit(k::ExpBase), O.sub(Scaled, Y)), Mantissa);
-  Result = O.select(Underflow, O.lit(0), Result);
+  return O.select(Underflow, O.lit(0), Result);
+}
 
-  // Saturation (Section IV): x = 1 gives 1, x = 0 gives 0, s = 0 gives 1.
+/// Saturation (Section IV): x = 1 gives 1, x = 0 gives 0, s = 0 gives 1, in
+/// increasing precedence (so 0^0 = 1).
+template <class Ops>
+typename Ops::Word saturate(Ops &O, typename Ops::Word Result,
+                            typename Ops::Bool IsOne, typename Ops::Bool IsZero,
+                            typename Ops::Bool SIsZero, const SiteFacts &F) {
   if (F.BaseMayBeOne)
-    Result = O.select(O.eq(X, O.lit(k::OneBits)), O.lit(k::OneBits), Result);
+    Result = O.select(IsOne, O.lit(k::OneBits), Result);
   if (F.BaseMayBeZero)
-    Result = O.select(O.eq(Mag, O.lit(0)), O.lit(0), Result);
+    Result = O.select(IsZero, O.lit(0), Result);
   if (F.ExponentMayBeZero)
-    Result = O.select(O.eq(S16, O.lit(0)), O.lit(k::OneBits), Result);
+    Result = O.select(SIsZero, O.lit(k::OneBits), Result);
   return Result;
 }
 
-/// A float exponent's bits -> 8.16 fixed point, rounded to nearest (ties
-/// up), saturated to the 24-bit register, and never 0 for a positive s, so
-/// that the s = 0 saturation is taken exactly when s == 0. The sign is
-/// ignored and s >= 256 (NaN included) saturates: callers that must not
-/// approximate there check the range themselves.
+/// The Fastpow datapath: bits of x^s for x in [0, 1] (as float bits, -0
+/// included) and s in the core's fixed point (8.16 for the paper's core).
+/// Total on all inputs: every integer operation is defined, so any two
+/// backends agree on every bit pattern.
 template <class Ops>
-typename Ops::Word exponentToFixed(Ops &O, typename Ops::Word SBits) {
+typename Ops::Word fastpowBits(Ops &O, typename Ops::Word X,
+                               typename Ops::Word S,
+                               const SiteFacts &F = SiteFacts(),
+                               const Core &C = PaperCore) {
+  auto Mag = O.name(O.band(X, O.lit(k::MagMask)), "fastpow.mag");
+  auto NegLog = negLogOfFloat(O, Mag, F);
+  auto Result = powOfNegLog(O, O.lshr(NegLog, C.LogShift), S, C);
+  return saturate(O, Result, O.eq(X, O.lit(k::OneBits)), O.eq(Mag, O.lit(0)),
+                  O.eq(S, O.lit(0)), F);
+}
+
+/// The datapath for a double x in [0, 1], given as its high and low words,
+/// with an 8.16 exponent; returns float bits. The top 23 fraction bits take
+/// a float fraction's place and the integer part of -log2 x reaches 1074;
+/// L >> 7 is formed as (int << 16) + (frac >> 7, arithmetic), which equals
+/// the float path's L >> 7 wherever x is a normal float.
+template <class Ops>
+typename Ops::Word fastpowDoubleBits(Ops &O, typename Ops::Word Hi,
+                                     typename Ops::Word Lo, typename Ops::Word S16,
+                                     const SiteFacts &F = SiteFacts()) {
+  auto Exp = O.band(O.lshr(Hi, 20), O.lit(0x7FF));
+  auto HiFrac = O.band(Hi, O.lit(0xFFFFF));
+  auto Frac = O.bor(O.shl(HiFrac, 3), O.lshr(Lo, 29));
+  auto IntPart = O.sub(O.lit(1023), Exp);
+  if (F.BaseMayBeSubnormal) {
+    // A subnormal m * 2^-1074 is renormalized through the float value of
+    // its leading fraction word: m's high 20 bits when nonzero (x is then
+    // within a factor 2 of hi * 2^-1042), else the low word. The log comes
+    // out within 1 of exact, which moves x^s by a factor 2^s: nothing at
+    // the tiny s where such x^s is not already 0.
+    auto IsSubnormal = O.eq(Exp, O.lit(0));
+    auto HiNonZero = O.notB(O.eq(HiFrac, O.lit(0)));
+    auto Lead = O.intToFloatBits(
+        O.select(HiNonZero, HiFrac, O.bor(O.lshr(Lo, 1), O.lit(1))));
+    auto LeadBase = O.select(HiNonZero, O.lit(1042 + 127), O.lit(1073 + 127));
+    IntPart = O.select(IsSubnormal, O.sub(LeadBase, O.lshr(Lead, 23)), IntPart);
+    Frac = O.select(IsSubnormal, O.band(Lead, O.lit(k::FracMask)), Frac);
+  }
+  Frac = O.name(Frac, "fastpow.frac");
+  auto FracPart = threeSegments(O, O.sub(O.lit(0), Frac), Frac, 0,
+                                k::LogK1 - k::LogK0, k::LogK2 - k::LogK0);
+  auto Log16 = O.name(O.add(O.shl(IntPart, 16),
+                            O.ashr(FracPart, PaperCore.LogShift)),
+                      "fastpow.neglog16");
+  auto Result = powOfNegLog(O, Log16, S16, PaperCore);
+  auto IsZero = O.eq(O.bor(O.band(Hi, O.lit(k::MagMask)), Lo), O.lit(0));
+  auto IsOne = O.eq(O.bor(O.bxor(Hi, O.lit(0x3FF00000)), Lo), O.lit(0));
+  return saturate(O, Result, IsOne, IsZero, O.eq(S16, O.lit(0)), F);
+}
+
+/// A float exponent's bits -> fixed point with 16 fraction bits, rounded to
+/// nearest (ties up), saturated to \p FixedMax, and never 0 for s != 0, so
+/// that the s = 0 saturation is taken exactly when s == 0. The sign is
+/// ignored; |s| beyond the register (NaN included) saturates: callers that
+/// must not approximate there check the range themselves.
+template <class Ops>
+typename Ops::Word exponentToFixed(Ops &O, typename Ops::Word SBits,
+                                   uint32_t FixedMax = PaperCore.FixedMax) {
   auto Mag = O.band(SBits, O.lit(k::MagMask));
   auto Exp = O.lshr(Mag, 23);
   auto Mant = O.bor(O.band(Mag, O.lit(k::FracMask)), O.lit(1u << 23));
-  // s * 2^16 = Mant * 2^(Exp - 134). Exp <= 134 in range; clamp the shift
-  // to 31 so that tiny and subnormal s stay defined (they round to 0).
+  // s * 2^16 = Mant * 2^(Exp - 134). Below 2^8 (Exp <= 134) it rounds
+  // right; the shift is clamped to 31 so tiny and subnormal s stay defined
+  // (they round to 0). Above, it shifts left by at most 8 (s < 2^16).
   auto Shift = O.umin(O.sub(O.lit(134), Exp), O.lit(31));
   auto Half = O.lshr(O.shlVar(O.lit(1), Shift), 1);
   auto Rounded = O.lshrVar(O.add(Mant, Half), Shift);
-  auto Fixed = O.select(O.ult(O.lit(134), Exp), O.lit(k::FixedMax),
-                        O.umin(Rounded, O.lit(k::FixedMax)));
+  auto Left = O.shlVar(Mant, O.umin(O.sub(Exp, O.lit(134)), O.lit(8)));
+  auto Scaled = O.select(O.ult(O.lit(134), Exp),
+                         O.select(O.ult(O.lit(142), Exp), O.lit(FixedMax), Left),
+                         Rounded);
+  auto Fixed = O.umin(Scaled, O.lit(FixedMax));
   auto NonZero = O.select(O.eq(Mag, O.lit(0)), O.lit(0), O.lit(1));
   // umax(Fixed, NonZero) written with umin's dual.
   return O.select(O.ult(Fixed, NonZero), NonZero, Fixed);
+}
+
+/// pow for every float x and s (the "total" policy): the IEEE special cases
+/// exactly as C's pow defines them (F.9.4.4), the approximation elsewhere,
+/// through the wide core on min(|x|, 1/|x|) and |s| (saturated at 65536).
+/// Branch-free. \p F drops the handling of what the call site excludes.
+template <class Ops>
+typename Ops::Word fastpowTotalBits(Ops &O, typename Ops::Word X,
+                                    typename Ops::Word SBits,
+                                    const SiteFacts &F = SiteFacts()) {
+  const uint32_t SignBit = 0x80000000u, InfBits = 0x7F800000u,
+                 QNaNBits = 0x7FC00000u;
+  auto Mag = O.band(X, O.lit(k::MagMask));
+  auto SMag = O.band(SBits, O.lit(k::MagMask));
+  auto SNeg = O.ult(O.lit(k::MagMask), SBits);
+  auto SInf = O.eq(SMag, O.lit(InfBits));
+
+  // x^s = (1/x)^-s: the core only ever sees a base in [0, 1].
+  auto Invert = SNeg;
+  auto CoreBase = Mag;
+  if (F.BaseMayBeAboveOne) {
+    auto XBig = O.ult(O.lit(k::OneBits), Mag); // |x| > 1, inf, NaN.
+    CoreBase = O.select(XBig, O.recipBits(Mag), Mag);
+    Invert = O.xorB(XBig, SNeg);
+  }
+  SiteFacts CoreFacts = F;
+  CoreFacts.BaseMayBeZero = F.BaseMayBeZero || F.BaseMayBeAboveOne;
+  CoreFacts.ExponentMayBeZero = false; // Handled last, over everything.
+  auto S32 = exponentToFixed(O, SBits, WideCore.FixedMax);
+  auto R = fastpowBits(O, CoreBase, S32, CoreFacts, WideCore);
+  R = O.select(Invert, O.recipBits(R), R);
+
+  auto XIsOne = O.eq(X, O.lit(k::OneBits));
+  auto MagIsOne = O.eq(Mag, O.lit(k::OneBits));
+  if (F.BaseMayBeNegative) {
+    // Integer and odd exponents: the bits below the units digit are zero;
+    // the units digit is odd. 2^24 and above are even integers.
+    auto SExp = O.lshr(SMag, 23);
+    auto SMant = O.bor(O.band(SMag, O.lit(k::FracMask)), O.lit(1u << 23));
+    auto Huge = O.ult(O.lit(150), SExp);
+    auto UnitsShift = O.select(Huge, O.lit(0), O.umin(O.sub(O.lit(150), SExp), O.lit(24)));
+    auto Below = O.band(SMant, O.sub(O.shlVar(O.lit(1), UnitsShift), O.lit(1)));
+    auto IsInt = O.eq(Below, O.lit(0));
+    auto Units = O.band(O.lshrVar(SMant, UnitsShift), O.lit(1));
+    auto IsOdd = O.andB(O.eq(Units, O.lit(1)), O.notB(Huge));
+    auto XNeg = O.ult(O.lit(k::MagMask), X);
+    R = O.select(O.andB(XNeg, IsOdd), O.bor(R, O.lit(SignBit)), R);
+    // A finite negative base to a non-integer power has no real value.
+    auto FiniteNonZero = O.andB(O.ult(O.lit(0), Mag), O.ult(Mag, O.lit(InfBits)));
+    auto NoRealValue = O.andB(O.andB(XNeg, FiniteNonZero), O.notB(IsInt));
+    R = O.select(NoRealValue, O.lit(QNaNBits), R);
+  }
+  // s = +-inf: 0 or inf by which side of 1 |x| is on (|x| = 1 gives 1).
+  R = O.select(O.andB(SInf, O.notB(MagIsOne)),
+               O.select(Invert, O.lit(InfBits), O.lit(0)), R);
+  auto SNaN = O.ult(O.lit(InfBits), SMag);
+  auto AnyNaN = SNaN;
+  if (F.BaseMayBeNaN)
+    AnyNaN = O.orB(O.ult(O.lit(InfBits), Mag), SNaN);
+  R = O.select(AnyNaN, O.lit(QNaNBits), R);
+  // pow(-1, +-inf) = 1, pow(+1, s) = 1 and pow(x, +-0) = 1, even for NaN.
+  if (F.BaseMayBeNegative)
+    R = O.select(O.andB(MagIsOne, SInf), O.lit(k::OneBits), R);
+  R = O.select(XIsOne, O.lit(k::OneBits), R);
+  return O.select(O.eq(SMag, O.lit(0)), O.lit(k::OneBits), R);
 }
 
 } // namespace fastpow

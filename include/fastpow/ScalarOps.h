@@ -25,6 +25,16 @@ struct ScalarOps {
   static Word sub(Word A, Word B) { return A - B; }
   static Word band(Word A, Word B) { return A & B; }
   static Word bor(Word A, Word B) { return A | B; }
+  static Word bxor(Word A, Word B) { return A ^ B; }
+  static Word ashr(Word A, unsigned N) {
+    // Arithmetic shift, spelled out: C++17 leaves >> of negatives to the
+    // implementation.
+    return (A >> N) | (A >> 31 ? ~(~Word(0) >> N) : 0);
+  }
+  static Bool andB(Bool A, Bool B) { return A && B; }
+  static Bool orB(Bool A, Bool B) { return A || B; }
+  static Bool xorB(Bool A, Bool B) { return A != B; }
+  static Bool notB(Bool A) { return !A; }
   static Word lshr(Word A, unsigned N) { return A >> N; }
   static Word shl(Word A, unsigned N) { return A << N; }
   static Word lshrVar(Word A, Word N) { return A >> N; }
@@ -40,6 +50,7 @@ struct ScalarOps {
   static Word name(Word A, const char *) { return A; }
   static Wide name(Wide A, const char *) { return A; }
   static Word intToFloatBits(Word A) { return bitsOf(float(int32_t(A))); }
+  static Word recipBits(Word A) { return bitsOf(1.0f / floatOf(A)); }
 };
 
 } // namespace fastpow

@@ -34,6 +34,26 @@ float fastpowf(float base, float s);
 /* The same functions on raw IEEE bits, for exhaustive tests. */
 uint32_t fastpow_bits(uint32_t base_bits, uint32_t s_fixed);
 
+/* The wide core, for exponents in [256, 65536): |s| in 16.16 (saturating at
+ * 0xFFFFFFFF), the full 8.23 log times it. */
+uint32_t fastpow_exponent_to_fixed_wide(float s);
+uint32_t fastpow_wide_bits(uint32_t base_bits, uint32_t s_fixed_wide);
+float fastpowf_wide(float base, float s);
+
+/* Double base in [0, 1], 8.16 exponent; the result is a float widened.
+ * fastpow_f64 converts s to float, then to 8.16. */
+double fastpow_f64_fixed(double base, uint32_t s_fixed);
+double fastpow_f64(double base, double s);
+
+/* Every float x and s: IEEE special cases exactly as C's powf, the
+ * approximation (wide core on min(|x|, 1/|x|)) elsewhere. */
+float fastpowf_total(float x, float s);
+
+/* x^n by the multiply chain the pass emits for small integer exponents
+ * (n >= 1; n = 0 gives 1). */
+float fastpow_chain_f32(float x, unsigned n);
+double fastpow_chain_f64(double x, unsigned n);
+
 /* The largest |fastpowf(x, s) - pow(x, s)| for x in [0, 1], s in [0, 256),
  * as measured in docs/ACCURACY.md; the pass's remarks quote the same bound. */
 double fastpow_max_abs_error(void);

@@ -1,0 +1,150 @@
+//===- test/unit/VariantsTest.cpp - The wide, double, total and chain forms ===//
+
+#include "fastpow/Chain.h"
+#include "fastpow/Datapath.h"
+#include "fastpow/FloatBits.h"
+#include "fastpow/fastpow.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstring>
+#include <vector>
+
+using namespace fastpow;
+
+namespace {
+
+double doubleOf(uint64_t B) {
+  double D;
+  std::memcpy(&D, &B, sizeof D);
+  return D;
+}
+
+double maxErrorOverFloats(float (*Fn)(float, float), float S, uint32_t Stride) {
+  double Worst = 0;
+  for (uint32_t B = 1; B <= k::OneBits; B += Stride) {
+    float X = floatOf(B);
+    Worst = std::max(Worst, std::fabs(double(Fn(X, S)) - std::pow(double(X), double(S))));
+  }
+  return Worst;
+}
+
+TEST(Wide, ErrorForLargeExponents) {
+  for (float S : {256.0f, 300.0f, 1000.0f, 4096.0f, 20000.0f, 65535.0f})
+    EXPECT_LE(maxErrorOverFloats(fastpowf_wide, S, 101), fastpow_max_abs_error())
+        << "s = " << S;
+}
+
+TEST(Wide, MonotonicAt1000) {
+  uint32_t S = fastpow_exponent_to_fixed_wide(1000.0f);
+  uint32_t Prev = 0;
+  for (uint32_t B = 0; B <= k::OneBits; ++B) {
+    uint32_t R = fastpow_wide_bits(B, S);
+    ASSERT_GE(R, Prev) << "base bits " << std::hex << B;
+    Prev = R;
+  }
+}
+
+TEST(Wide, ExponentConversion) {
+  EXPECT_EQ(fastpow_exponent_to_fixed_wide(256.0f), 256u << 16);
+  EXPECT_EQ(fastpow_exponent_to_fixed_wide(1000.5f), (1000u << 16) + 0x8000);
+  EXPECT_EQ(fastpow_exponent_to_fixed_wide(65535.0f), 65535u << 16);
+  EXPECT_EQ(fastpow_exponent_to_fixed_wide(65536.0f), 0xFFFFFFFFu);
+  EXPECT_EQ(fastpow_exponent_to_fixed_wide(6.35f), fastpow_exponent_to_fixed(6.35f));
+}
+
+TEST(Double, AgreesWithFloatOnFloats) {
+  // A double that is a normal float takes exactly the float path's values.
+  for (float S : {0.5f, 6.35f, 60.0f})
+    for (uint32_t B = k::MinNormalBits; B <= k::OneBits; B += 31) {
+      float X = floatOf(B);
+      uint32_t S16 = fastpow_exponent_to_fixed(S);
+      ASSERT_EQ(fastpow_f64_fixed(double(X), S16), double(fastpow_fixed(X, S16)))
+          << "x = " << X << ", s = " << S;
+    }
+}
+
+TEST(Double, ErrorIncludingTinyAndSubnormalBases) {
+  // Bases down to 2^-1074, at the small exponents where x^s is not 0.
+  for (double S : {0.00138, 0.01, 0.5, 6.35, 60.0}) {
+    double Worst = 0;
+    for (int E = -1074; E < 0; ++E)
+      for (double M : {1.0, 1.3, 1.7}) {
+        double X = std::ldexp(M, E);
+        Worst = std::max(Worst, std::fabs(fastpow_f64(X, S) - std::pow(X, S)));
+      }
+    for (uint64_t B = 0x3FE0000000000000ull; B < 0x3FF0000000000000ull; B += 0x100000007ull)
+      Worst = std::max(Worst, std::fabs(fastpow_f64(doubleOf(B), S) - std::pow(doubleOf(B), S)));
+    EXPECT_LE(Worst, fastpow_max_abs_error()) << "s = " << S;
+  }
+  EXPECT_EQ(fastpow_f64(0.0, 3.5), 0.0);
+  EXPECT_EQ(fastpow_f64(0.0, 0.0), 1.0);
+  EXPECT_EQ(fastpow_f64(1.0, 3.5), 1.0);
+}
+
+TEST(Total, SpecialCasesAreExactlyPowf) {
+  const float Xs[] = {0.0f, -0.0f, 1.0f, -1.0f, INFINITY, -INFINITY, NAN,
+                      -2.0f, -0.5f, 0.5f, 2.0f, 1e-45f, -1e-45f, 3e38f};
+  const float Ss[] = {0.0f, -0.0f, 1.0f, -1.0f, 2.0f, 3.0f, -3.0f, 0.5f, -0.5f,
+                      INFINITY, -INFINITY, NAN, 6.35f, -6.35f, 1e10f, 16777217.0f};
+  for (float X : Xs)
+    for (float S : Ss) {
+      float Want = std::pow(X, S), Got = fastpowf_total(X, S);
+      bool Special = std::isnan(X) || std::isnan(S) || std::isinf(X) ||
+                     std::isinf(S) || X == 0 || S == 0 || std::fabs(X) == 1 ||
+                     (X < 0 && std::trunc(S) != S);
+      if (Special) {
+        if (std::isnan(Want))
+          EXPECT_TRUE(std::isnan(Got)) << "pow(" << X << ", " << S << ")";
+        else
+          EXPECT_EQ(bitsOf(Got), bitsOf(Want)) << "pow(" << X << ", " << S << ")";
+      } else {
+        EXPECT_EQ(std::signbit(Got), std::signbit(Want)) << "pow(" << X << ", " << S << ")";
+      }
+    }
+}
+
+TEST(Total, ErrorInTheUnitInterval) {
+  for (float S : {0.5f, 6.35f, 100.0f, 255.0f, 1000.0f})
+    EXPECT_LE(maxErrorOverFloats(fastpowf_total, S, 101), fastpow_max_abs_error())
+        << "s = " << S;
+}
+
+TEST(Total, BasesJustAboveOneStayNearPow) {
+  // Unit vectors' dot products round to 1.0000001: no visible artefact.
+  for (float X : {1.0000001f, 1.0000002f, 1.000001f})
+    for (float S : {1.5f, 6.35f, 60.0f, 255.0f, 1000.0f}) {
+      double Want = std::pow(double(X), double(S));
+      EXPECT_NEAR(fastpowf_total(X, S), Want, 0.02 * Want) << X << "^" << S;
+    }
+}
+
+TEST(Total, NegativeExponentIsReciprocal) {
+  for (float X : {0.25f, 0.5f, 0.9f})
+    EXPECT_EQ(fastpowf_total(X, -3.5f), 1.0f / fastpowf_total(X, 3.5f));
+}
+
+TEST(Chain, MatchesPowWithinUlps) {
+  for (unsigned N : {1u, 2u, 3u, 5u, 8u, 13u, 40u, 64u})
+    for (float X : {0.1f, 0.5f, 0.77f, 0.999f, -0.8f}) {
+      float Got = fastpow_chain_f32(X, N);
+      double Want = std::pow(double(X), double(N));
+      if (std::fabs(Want) < 1e-30) // Below float's normal range.
+        continue;
+      EXPECT_NEAR(Got, Want, std::fabs(Want) * 8 * N * 1.2e-7) << X << "^" << N;
+    }
+  EXPECT_EQ(fastpow_chain_f32(0.3f, 3), 0.3f * 0.3f * 0.3f);
+  EXPECT_EQ(fastpow_chain_f32(0.3f, 0), 1.0f);
+  EXPECT_EQ(fastpow_chain_f64(0.3, 5), (0.3 * 0.3) * (0.3 * 0.3) * 0.3);
+}
+
+TEST(Chain, CostModel) {
+  EXPECT_EQ(chainMultiplies(1), 0u);
+  EXPECT_EQ(chainMultiplies(3), 2u);
+  EXPECT_EQ(chainMultiplies(8), 3u);
+  EXPECT_EQ(chainMultiplies(40), 6u);
+  EXPECT_EQ(chainMultiplies(63), 10u);
+}
+
+} // namespace
