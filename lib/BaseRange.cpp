@@ -3,6 +3,7 @@
 #include "BaseRange.h"
 #include "Compat.h"
 
+#include "llvm/Analysis/AssumptionCache.h"
 #include "llvm/IR/Constants.h"
 #include "llvm/IR/InstrTypes.h"
 #include "llvm/IR/Instructions.h"
@@ -10,6 +11,7 @@
 #include "llvm/IR/PatternMatch.h"
 
 #include <algorithm>
+#include <iterator>
 #include <cmath>
 
 using namespace llvm;
@@ -131,6 +133,50 @@ static FPRange armConstraint(const Value *Cond, const Value *Arm, bool Taken) {
 
 static FPRange rangeOf(const Value *V, const SimplifyQuery &SQ, unsigned Depth);
 
+/// A + B. inf + -inf is the only new NaN.
+static FPRange arithmetic(const FPRange &A, const FPRange &B) {
+  FPRange R;
+  R.Lo = A.Lo + B.Lo;
+  R.Hi = A.Hi + B.Hi;
+  bool OppositeInfinities = (std::isinf(A.Lo) && std::isinf(B.Hi)) ||
+                            (std::isinf(A.Hi) && std::isinf(B.Lo));
+  R.MayBeNaN = A.MayBeNaN || B.MayBeNaN || OppositeInfinities ||
+               std::isnan(R.Lo) || std::isnan(R.Hi);
+  if (std::isnan(R.Lo) || std::isnan(R.Hi))
+    return FPRange();
+  return R;
+}
+
+/// A * B. 0 * inf is the only new NaN.
+static FPRange product(const FPRange &A, const FPRange &B) {
+  FPRange R;
+  const double Products[] = {A.Lo * B.Lo, A.Lo * B.Hi, A.Hi * B.Lo, A.Hi * B.Hi};
+  for (double P : Products)
+    if (std::isnan(P))
+      return FPRange();
+  R.Lo = *std::min_element(std::begin(Products), std::end(Products));
+  R.Hi = *std::max_element(std::begin(Products), std::end(Products));
+  auto HasZero = [](const FPRange &X) { return X.Lo <= 0 && X.Hi >= 0; };
+  auto HasInf = [](const FPRange &X) { return std::isinf(X.Lo) || std::isinf(X.Hi); };
+  R.MayBeNaN = A.MayBeNaN || B.MayBeNaN || (HasZero(A) && HasInf(B)) ||
+               (HasInf(A) && HasZero(B));
+  return R;
+}
+
+/// What llvm.assume(fcmp ...) calls valid at the query's context say of V.
+static FPRange rangeFromAssumes(const Value *V, const SimplifyQuery &SQ) {
+  FPRange R;
+  if (!SQ.AC || !SQ.CxtI)
+    return R;
+  for (auto &Elt : SQ.AC->assumptionsFor(V)) {
+    auto *Assume = dyn_cast_or_null<AssumeInst>(Elt.Assume);
+    if (!Assume || !isValidAssumeForContext(Assume, SQ.CxtI, SQ.DT))
+      continue;
+    R = R.intersectWith(armConstraint(Assume->getArgOperand(0), V, true));
+  }
+  return R;
+}
+
 static FPRange rangeOfIntrinsic(const IntrinsicInst *II,
                                 const SimplifyQuery &SQ, unsigned Depth) {
   Intrinsic::ID ID = II->getIntrinsicID();
@@ -189,7 +235,23 @@ static FPRange rangeOfInstruction(const Instruction *I, const SimplifyQuery &SQ,
       R = R.unionWith(rangeOf(Phi->getIncomingValue(K), SQ, Depth + 1));
     return R;
   }
+  auto Op = [&](unsigned K) { return rangeOf(I->getOperand(K), SQ, Depth + 1); };
   switch (I->getOpcode()) {
+  case Instruction::FNeg: {
+    FPRange A = Op(0);
+    return FPRange{-A.Hi, -A.Lo, A.MayBeNaN, A.KnownNotSubnormal};
+  }
+  case Instruction::FSub: {
+    // Bounds are exact reals rounded twice (double, then the value's type);
+    // both roundings are monotonic and keep 0 and 1, which is all the
+    // questions asked of them need.
+    FPRange A = Op(0), B = Op(1);
+    return arithmetic(A, FPRange{-B.Hi, -B.Lo, B.MayBeNaN, false});
+  }
+  case Instruction::FAdd:
+    return arithmetic(Op(0), Op(1));
+  case Instruction::FMul:
+    return product(Op(0), Op(1));
   case Instruction::FPExt:
   case Instruction::FPTrunc: // Rounding is monotonic; 0 and 1 are exact.
   case Instruction::ExtractElement:
@@ -216,6 +278,7 @@ static FPRange rangeOf(const Value *V, const SimplifyQuery &SQ, unsigned Depth) 
   if (Depth < MaxDepth)
     if (auto *I = dyn_cast<Instruction>(V))
       R = rangeOfInstruction(I, SQ, Depth);
+  R = R.intersectWith(rangeFromAssumes(V, SQ));
   // ValueTracking adds what it knows of NaN and sign (nofpclass, assumes,
   // known-bits of the producing operations).
   KnownFPClass Known = compat::knownFPClass(V, SQ);

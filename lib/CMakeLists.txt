@@ -3,7 +3,10 @@
 add_library(Fastpow MODULE
   BaseRange.cpp
   FastpowPass.cpp
+  FunctionOptIn.cpp
   Lowering.cpp
+  Options.cpp
+  Planner.cpp
   Plugin.cpp
   PowCall.cpp
 )

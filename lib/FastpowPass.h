@@ -3,18 +3,14 @@
 #ifndef FASTPOW_FASTPOWPASS_H
 #define FASTPOW_FASTPOWPASS_H
 
+#include "Options.h"
+
 #include "llvm/IR/PassManager.h"
 
 namespace fastpow {
 
-struct FastpowOptions {
-  /// Emit missed remarks. Off for the early run in clang's pipeline, where
-  /// the late run reports what is still left.
-  bool ReportMissed = true;
-};
-
-/// Replaces pow calls whose base is proven to lie in [0, 1] and whose
-/// exponent fits 8.16 fixed point by the Fastpow integer sequence.
+/// Replaces pow calls by the Fastpow sequence where the options and the
+/// call site's facts allow it (see docs/DESIGN.md), and says so in remarks.
 class FastpowPass : public llvm::PassInfoMixin<FastpowPass> {
 public:
   explicit FastpowPass(FastpowOptions Opts = {}) : Opts(Opts) {}

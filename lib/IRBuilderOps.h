@@ -55,7 +55,9 @@ public:
   Word select(Bool C, Word T, Word F) { return B.CreateSelect(C, T, F); }
   Wide mulWide(Word A, Word C) {
     // Two zero-extended 32-bit factors never wrap 64 bits.
-    return B.CreateNUWMul(B.CreateZExt(A, WideTy), B.CreateZExt(C, WideTy));
+    llvm::Value *WideA = B.CreateZExt(A, WideTy);
+    llvm::Value *WideC = B.CreateZExt(C, WideTy);
+    return B.CreateNUWMul(WideA, WideC);
   }
   Wide lshrWide(Wide A, unsigned N) { return B.CreateLShr(A, N); }
   Bool ultWide(Wide A, Wide C) { return B.CreateICmpULT(A, C); }

@@ -1,33 +1,183 @@
-//===- lib/Lowering.cpp - Emitting the Fastpow sequence --------------------===//
+//===- lib/Lowering.cpp - Carrying out a Plan ------------------------------===//
+//
+// Every numeric step comes from fastpow/Datapath.h or fastpow/Chain.h through
+// IRBuilderOps; this file only adapts types and builds the guard's CFG.
+//
+//===----------------------------------------------------------------------===//
 
 #include "Lowering.h"
 #include "IRBuilderOps.h"
 
+#include "fastpow/Chain.h"
 #include "fastpow/ScalarOps.h"
+
+#include "llvm/IR/IRBuilder.h"
+#include "llvm/IR/Instructions.h"
+#include "llvm/IR/MDBuilder.h"
+#include "llvm/IR/Operator.h"
+#include "llvm/Transforms/Utils/BasicBlockUtils.h"
 
 using namespace llvm;
 
 namespace fastpow {
 
-uint32_t exponentToFixed(const APFloat &S) {
+uint32_t exponentToFixed(const APFloat &S, uint32_t FixedMax) {
   APFloat Single = S;
   bool LosesInfo;
   Single.convert(APFloat::IEEEsingle(), APFloat::rmNearestTiesToEven,
                  &LosesInfo);
   ScalarOps O;
   return exponentToFixed(
-      O, static_cast<uint32_t>(Single.bitcastToAPInt().getZExtValue()));
+      O, static_cast<uint32_t>(Single.bitcastToAPInt().getZExtValue()), FixedMax);
 }
 
-Value *emitFastpow(IRBuilderBase &B, Value *Base, Value *S16,
-                   const SiteFacts &Facts) {
-  Type *WordTy = B.getInt32Ty();
-  if (auto *VT = dyn_cast<VectorType>(Base->getType()))
-    WordTy = VectorType::get(WordTy, VT->getElementCount());
+namespace {
+
+/// \p Scalar with the shape of \p Like (a scalar or a fixed vector).
+Type *withShapeOf(Type *Scalar, Type *Like) {
+  if (auto *VT = dyn_cast<VectorType>(Like))
+    return VectorType::get(Scalar, VT->getElementCount());
+  return Scalar;
+}
+
+/// The exponent's register value at run time: 8.16 from a float or double
+/// s (converted through float, like the runtime), or n << 16 for powi.
+Value *runtimeFixed(IRBuilderBase &B, IRBuilderOps &O, Value *S, Type *WordTy) {
+  if (S->getType()->isIntOrIntVectorTy())
+    return B.CreateShl(B.CreateZExtOrTrunc(S, WordTy), 16, "fastpow.s16");
+  Type *FloatTy = withShapeOf(B.getFloatTy(), S->getType());
+  Value *Single = B.CreateFPTrunc(S, FloatTy); // No-op for float.
+  Value *Bits = B.CreateBitCast(Single, WordTy);
+  return O.name(exponentToFixed(O, Bits, PaperCore.FixedMax), "fastpow.s16");
+}
+
+Value *emitDatapath(IRBuilderBase &B, const PowCall &P, const Plan &Pl) {
+  Value *X = P.base();
+  Type *WordTy = withShapeOf(B.getInt32Ty(), X->getType());
   IRBuilderOps O(B, WordTy);
-  Value *Bits = B.CreateBitCast(Base, WordTy, "fastpow.x");
-  Value *Result = fastpowBits(O, Bits, S16, Facts);
-  return B.CreateBitCast(Result, Base->getType(), "fastpow");
+  Value *S = Pl.ExponentIsConstant ? O.lit(Pl.Fixed)
+                                   : runtimeFixed(B, O, P.exponent(), WordTy);
+  if (!Pl.IsDouble) {
+    Value *Bits = B.CreateBitCast(X, WordTy, "fastpow.x");
+    Value *R = fastpowBits(O, Bits, S, Pl.Facts, *Pl.C);
+    return B.CreateBitCast(R, X->getType(), "fastpow");
+  }
+  Type *Int64Ty = withShapeOf(B.getInt64Ty(), X->getType());
+  Value *Bits = B.CreateBitCast(X, Int64Ty, "fastpow.x");
+  Value *Hi = B.CreateTrunc(B.CreateLShr(Bits, 32), WordTy, "fastpow.hi");
+  Value *Lo = B.CreateTrunc(Bits, WordTy, "fastpow.lo");
+  Value *R = fastpowDoubleBits(O, Hi, Lo, S, Pl.Facts);
+  Value *Single = B.CreateBitCast(R, withShapeOf(B.getFloatTy(), X->getType()));
+  return B.CreateFPExt(Single, X->getType(), "fastpow");
+}
+
+Value *emitTotal(IRBuilderBase &B, const PowCall &P, const Plan &Pl) {
+  Value *X = P.base();
+  Type *WordTy = withShapeOf(B.getInt32Ty(), X->getType());
+  IRBuilderOps O(B, WordTy);
+  Value *S = P.exponent();
+  if (S->getType()->isIntOrIntVectorTy()) // powi with a negative constant.
+    S = B.CreateSIToFP(S, X->getType());
+  Value *XBits = B.CreateBitCast(X, WordTy, "fastpow.x");
+  Value *SBits = B.CreateBitCast(S, WordTy, "fastpow.s");
+  Value *R = fastpowTotalBits(O, XBits, SBits, Pl.Facts);
+  return B.CreateBitCast(R, X->getType(), "fastpow");
+}
+
+Value *emitChain(IRBuilderBase &B, const PowCall &P, const Plan &Pl) {
+  // The multiplies stand for the call: they keep its fast-math flags.
+  IRBuilderBase::FastMathFlagGuard Guard(B);
+  if (auto *FPOp = dyn_cast<FPMathOperator>(P.Call))
+    B.setFastMathFlags(FPOp->getFastMathFlags());
+  return powByChain(P.base(), Pl.ChainN, [&](Value *A, Value *C) {
+    return B.CreateFMul(A, C, "fastpow.chain");
+  });
+}
+
+Value *emitFastPath(IRBuilderBase &B, const PowCall &P, const Plan &Pl) {
+  switch (Pl.How) {
+  case Strategy::FoldToOne:
+    return ConstantFP::get(P.Call->getType(), 1.0);
+  case Strategy::Chain:
+    return emitChain(B, P, Pl);
+  case Strategy::Total:
+    return emitTotal(B, P, Pl);
+  case Strategy::Datapath:
+    return emitDatapath(B, P, Pl);
+  }
+  llvm_unreachable("unknown strategy");
+}
+
+/// True where the fast path's domain holds: each check the facts did not
+/// settle, and-ed (over all lanes for a vector call).
+Value *emitGuardCondition(IRBuilderBase &B, const PowCall &P, const Plan &Pl) {
+  Value *X = P.base();
+  SmallVector<Value *, 4> Checks;
+  if (Pl.GuardLow) // Ordered: false for NaN.
+    Checks.push_back(B.CreateFCmpOGE(X, ConstantFP::get(X->getType(), 0.0)));
+  if (Pl.GuardHigh)
+    Checks.push_back(B.CreateFCmpOLE(X, ConstantFP::get(X->getType(), 1.0)));
+  if (Pl.GuardNaN)
+    Checks.push_back(B.CreateFCmpORD(X, X));
+  if (Pl.GuardExponent) {
+    Value *S = P.exponent();
+    if (S->getType()->isIntOrIntVectorTy()) {
+      Checks.push_back(B.CreateICmpULT(S, ConstantInt::get(S->getType(), 256)));
+    } else {
+      Checks.push_back(B.CreateFCmpOGE(S, ConstantFP::get(S->getType(), 0.0)));
+      Checks.push_back(B.CreateFCmpOLT(S, ConstantFP::get(S->getType(), 256.0)));
+    }
+  }
+  Value *Cond = Checks.front();
+  for (Value *C : ArrayRef<Value *>(Checks).drop_front())
+    Cond = B.CreateAnd(Cond, C);
+  if (Cond->getType()->isVectorTy())
+    Cond = B.CreateAndReduce(Cond);
+  Cond->setName("fastpow.in.domain");
+  return Cond;
+}
+
+} // namespace
+
+static constexpr const char *ColdCallKind = "fastpow.cold";
+
+void markColdCall(CallInst &CI) {
+  CI.setMetadata(ColdCallKind, MDNode::get(CI.getContext(), {}));
+}
+
+bool isColdCall(const CallInst &CI) { return CI.getMetadata(ColdCallKind); }
+
+void lowerPow(const PowCall &P, const Plan &Pl) {
+  CallInst *CI = P.Call;
+  IRBuilder<> B(CI); // Every emitted instruction takes the call's location.
+
+  if (!Pl.guarded()) {
+    Value *Result = emitFastPath(B, P, Pl);
+    Result->takeName(CI);
+    CI->replaceAllUsesWith(Result);
+    CI->eraseFromParent();
+    return;
+  }
+
+  // Head: the check; Then: the fast path; Else: the original call, cold.
+  Value *InDomain = emitGuardCondition(B, P, Pl);
+  MDNode *Weights = MDBuilder(CI->getContext()).createBranchWeights(1u << 20, 1);
+  Instruction *ThenTerm, *ElseTerm;
+  SplitBlockAndInsertIfThenElse(InDomain, CI, &ThenTerm, &ElseTerm, Weights);
+  BasicBlock *Tail = CI->getParent();
+  ThenTerm->getParent()->setName("fastpow.fast");
+  ElseTerm->getParent()->setName("fastpow.libcall");
+  CI->moveBefore(*ElseTerm->getParent(), ElseTerm->getIterator());
+  markColdCall(*CI);
+
+  B.SetInsertPoint(ThenTerm);
+  Value *Fast = emitFastPath(B, P, Pl);
+  B.SetInsertPoint(Tail, Tail->begin());
+  PHINode *Phi = B.CreatePHI(CI->getType(), 2);
+  CI->replaceAllUsesWith(Phi);
+  Phi->addIncoming(Fast, ThenTerm->getParent());
+  Phi->addIncoming(CI, ElseTerm->getParent());
+  Phi->takeName(CI);
 }
 
 } // namespace fastpow

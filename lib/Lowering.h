@@ -1,22 +1,27 @@
-//===- lib/Lowering.h - Emitting the Fastpow sequence ------------*- C++ -*-===//
+//===- lib/Lowering.h - Carrying out a Plan ----------------------*- C++ -*-===//
 
 #ifndef FASTPOW_LOWERING_H
 #define FASTPOW_LOWERING_H
 
-#include "fastpow/Datapath.h"
+#include "Plan.h"
+#include "PowCall.h"
 
 #include "llvm/ADT/APFloat.h"
-#include "llvm/IR/IRBuilder.h"
 
 namespace fastpow {
 
-/// The 8.16 value of a constant exponent, exactly as the runtime converts it.
-uint32_t exponentToFixed(const llvm::APFloat &S);
+/// The register value of a constant exponent, exactly as the runtime
+/// converts it (through single precision, then to fixed point).
+uint32_t exponentToFixed(const llvm::APFloat &S, uint32_t FixedMax);
 
-/// Emits base^(S16 / 2^16) for a float (or <N x float>) \p Base as integer
-/// IR at \p B's insertion point. \p S16 is an i32 of Base's shape.
-llvm::Value *emitFastpow(llvm::IRBuilderBase &B, llvm::Value *Base,
-                         llvm::Value *S16, const SiteFacts &Facts);
+/// Replaces \p P's call as \p Pl says (splitting its block for a guard) and
+/// erases it, unless a guard keeps it on the cold path.
+void lowerPow(const PowCall &P, const Plan &Pl);
+
+/// The cold path of a guard keeps the original call, marked so that later
+/// runs of the pass leave it be.
+void markColdCall(llvm::CallInst &CI);
+bool isColdCall(const llvm::CallInst &CI);
 
 } // namespace fastpow
 

@@ -14,7 +14,8 @@ std::optional<PowCall> recognizePow(CallInst &CI) {
   Function *Callee = CI.getCalledFunction();
   if (!Callee || CI.arg_size() != 2)
     return std::nullopt;
-  if (Callee->getIntrinsicID() == Intrinsic::pow)
+  Intrinsic::ID ID = Callee->getIntrinsicID();
+  if (ID == Intrinsic::pow || ID == Intrinsic::powi)
     return PowCall{&CI, true, Callee->getName()};
   StringRef Name = Callee->getName();
   if (Name == "pow" || Name == "powf" || Name == "powl")
@@ -29,6 +30,8 @@ const char *whyNotMathPow(const PowCall &P, const TargetLibraryInfo &TLI) {
     return "the function is optnone";
   if (Caller.hasFnAttribute(Attribute::StrictFP) || CI.isStrictFP())
     return "strictfp: the floating-point environment must be preserved";
+  if (CI.isMustTailCall())
+    return "the call is musttail";
   if (P.IsIntrinsic)
     return nullptr;
   if (CI.isNoBuiltin())

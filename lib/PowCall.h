@@ -22,14 +22,17 @@ namespace fastpow {
 
 struct PowCall {
   llvm::CallInst *Call;
-  bool IsIntrinsic;      // llvm.pow.* rather than a libcall.
+  bool IsIntrinsic;      // llvm.pow.* or llvm.powi.* rather than a libcall.
   llvm::StringRef Name;  // "llvm.pow.f32", "powf", ...
+  bool hasIntegerExponent() const {
+    return exponent()->getType()->isIntegerTy();
+  }
   llvm::Value *base() const { return Call->getArgOperand(0); }
   llvm::Value *exponent() const { return Call->getArgOperand(1); }
 };
 
-/// Any call that names pow: llvm.pow.*, or a direct call to pow, powf or
-/// powl with two arguments, whatever its attributes. Others are not pow.
+/// Any call that names pow: llvm.pow.*, llvm.powi.*, or a direct call to
+/// pow, powf or powl with two arguments, whatever its attributes.
 std::optional<PowCall> recognizePow(llvm::CallInst &CI);
 
 /// Why \p P must keep its exact semantics regardless of what the user opted

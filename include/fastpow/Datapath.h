@@ -90,8 +90,11 @@ typename Ops::Word threeSegments(Ops &O, typename Ops::Word V,
   auto Quarter = O.lshr(Frac, 2);
   auto InLow = O.ult(Frac, O.lit(k::SegQuarter));
   auto InHigh = O.ult(O.lit(k::SegThreeQuarters - 1), Frac);
-  auto Slope = O.select(InLow, O.sub(O.lit(0), Quarter),
-                        O.select(InHigh, Quarter, O.lit(0)));
+  // (Operands that emit instructions are built one statement each, so the
+  // emitted order does not depend on the host compiler's argument order.)
+  auto NegQuarter = O.sub(O.lit(0), Quarter);
+  auto HighSlope = O.select(InHigh, Quarter, O.lit(0));
+  auto Slope = O.select(InLow, NegQuarter, HighSlope);
   auto Offset = O.select(InLow, O.lit(K0), O.select(InHigh, O.lit(K2), O.lit(K1)));
   return O.add(O.add(V, Slope), Offset);
 }
@@ -105,8 +108,8 @@ struct Core {
   uint32_t FixedMax;     // Largest exponent register value.
   double ExponentLimit;  // Exponents below this fit the register.
 };
-constexpr Core PaperCore{7, 9, 0x00FFFFFFu, 256.0};
-constexpr Core WideCore{0, 16, 0xFFFFFFFFu, 65536.0};
+inline constexpr Core PaperCore{7, 9, 0x00FFFFFFu, 256.0};
+inline constexpr Core WideCore{0, 16, 0xFFFFFFFFu, 65536.0};
 
 /// -log2(x) in 8.23 for the magnitude bits of a float in [0, 1] (Eq. 6).
 template <class Ops>
@@ -150,17 +153,18 @@ typename Ops::Word powOfNegLog(Ops &O, typename Ops::Word LogIn,
 }
 
 /// Saturation (Section IV): x = 1 gives 1, x = 0 gives 0, s = 0 gives 1, in
-/// increasing precedence (so 0^0 = 1).
-template <class Ops>
-typename Ops::Word saturate(Ops &O, typename Ops::Word Result,
-                            typename Ops::Bool IsOne, typename Ops::Bool IsZero,
-                            typename Ops::Bool SIsZero, const SiteFacts &F) {
+/// increasing precedence (so 0^0 = 1). The tests are callables, built only
+/// where the facts leave the case open.
+template <class Ops, class IsOneFn, class IsZeroFn, class SIsZeroFn>
+typename Ops::Word saturate(Ops &O, typename Ops::Word Result, IsOneFn IsOne,
+                            IsZeroFn IsZero, SIsZeroFn SIsZero,
+                            const SiteFacts &F) {
   if (F.BaseMayBeOne)
-    Result = O.select(IsOne, O.lit(k::OneBits), Result);
+    Result = O.select(IsOne(), O.lit(k::OneBits), Result);
   if (F.BaseMayBeZero)
-    Result = O.select(IsZero, O.lit(0), Result);
+    Result = O.select(IsZero(), O.lit(0), Result);
   if (F.ExponentMayBeZero)
-    Result = O.select(SIsZero, O.lit(k::OneBits), Result);
+    Result = O.select(SIsZero(), O.lit(k::OneBits), Result);
   return Result;
 }
 
@@ -176,8 +180,9 @@ typename Ops::Word fastpowBits(Ops &O, typename Ops::Word X,
   auto Mag = O.name(O.band(X, O.lit(k::MagMask)), "fastpow.mag");
   auto NegLog = negLogOfFloat(O, Mag, F);
   auto Result = powOfNegLog(O, O.lshr(NegLog, C.LogShift), S, C);
-  return saturate(O, Result, O.eq(X, O.lit(k::OneBits)), O.eq(Mag, O.lit(0)),
-                  O.eq(S, O.lit(0)), F);
+  return saturate(
+      O, Result, [&] { return O.eq(X, O.lit(k::OneBits)); },
+      [&] { return O.eq(Mag, O.lit(0)); }, [&] { return O.eq(S, O.lit(0)); }, F);
 }
 
 /// The datapath for a double x in [0, 1], given as its high and low words,
@@ -191,7 +196,8 @@ typename Ops::Word fastpowDoubleBits(Ops &O, typename Ops::Word Hi,
                                      const SiteFacts &F = SiteFacts()) {
   auto Exp = O.band(O.lshr(Hi, 20), O.lit(0x7FF));
   auto HiFrac = O.band(Hi, O.lit(0xFFFFF));
-  auto Frac = O.bor(O.shl(HiFrac, 3), O.lshr(Lo, 29));
+  auto FracHigh = O.shl(HiFrac, 3);
+  auto Frac = O.bor(FracHigh, O.lshr(Lo, 29));
   auto IntPart = O.sub(O.lit(1023), Exp);
   if (F.BaseMayBeSubnormal) {
     // A subnormal m * 2^-1074 is renormalized through the float value of
@@ -210,13 +216,15 @@ typename Ops::Word fastpowDoubleBits(Ops &O, typename Ops::Word Hi,
   Frac = O.name(Frac, "fastpow.frac");
   auto FracPart = threeSegments(O, O.sub(O.lit(0), Frac), Frac, 0,
                                 k::LogK1 - k::LogK0, k::LogK2 - k::LogK0);
-  auto Log16 = O.name(O.add(O.shl(IntPart, 16),
-                            O.ashr(FracPart, PaperCore.LogShift)),
+  auto IntPart16 = O.shl(IntPart, 16);
+  auto Log16 = O.name(O.add(IntPart16, O.ashr(FracPart, PaperCore.LogShift)),
                       "fastpow.neglog16");
   auto Result = powOfNegLog(O, Log16, S16, PaperCore);
-  auto IsZero = O.eq(O.bor(O.band(Hi, O.lit(k::MagMask)), Lo), O.lit(0));
-  auto IsOne = O.eq(O.bor(O.bxor(Hi, O.lit(0x3FF00000)), Lo), O.lit(0));
-  return saturate(O, Result, IsOne, IsZero, O.eq(S16, O.lit(0)), F);
+  return saturate(
+      O, Result,
+      [&] { return O.eq(O.bor(O.bxor(Hi, O.lit(0x3FF00000)), Lo), O.lit(0)); },
+      [&] { return O.eq(O.bor(O.band(Hi, O.lit(k::MagMask)), Lo), O.lit(0)); },
+      [&] { return O.eq(S16, O.lit(0)); }, F);
 }
 
 /// A float exponent's bits -> fixed point with 16 fraction bits, rounded to
@@ -237,9 +245,10 @@ typename Ops::Word exponentToFixed(Ops &O, typename Ops::Word SBits,
   auto Half = O.lshr(O.shlVar(O.lit(1), Shift), 1);
   auto Rounded = O.lshrVar(O.add(Mant, Half), Shift);
   auto Left = O.shlVar(Mant, O.umin(O.sub(Exp, O.lit(134)), O.lit(8)));
-  auto Scaled = O.select(O.ult(O.lit(134), Exp),
-                         O.select(O.ult(O.lit(142), Exp), O.lit(FixedMax), Left),
-                         Rounded);
+  auto AboveRange = O.ult(O.lit(142), Exp);
+  auto LeftOrMax = O.select(AboveRange, O.lit(FixedMax), Left);
+  auto ShiftsLeft = O.ult(O.lit(134), Exp);
+  auto Scaled = O.select(ShiftsLeft, LeftOrMax, Rounded);
   auto Fixed = O.umin(Scaled, O.lit(FixedMax));
   auto NonZero = O.select(O.eq(Mag, O.lit(0)), O.lit(0), O.lit(1));
   // umax(Fixed, NonZero) written with umin's dual.
@@ -288,17 +297,23 @@ typename Ops::Word fastpowTotalBits(Ops &O, typename Ops::Word X,
     auto Below = O.band(SMant, O.sub(O.shlVar(O.lit(1), UnitsShift), O.lit(1)));
     auto IsInt = O.eq(Below, O.lit(0));
     auto Units = O.band(O.lshrVar(SMant, UnitsShift), O.lit(1));
-    auto IsOdd = O.andB(O.eq(Units, O.lit(1)), O.notB(Huge));
+    auto UnitsOdd = O.eq(Units, O.lit(1));
+    auto IsOdd = O.andB(UnitsOdd, O.notB(Huge));
     auto XNeg = O.ult(O.lit(k::MagMask), X);
-    R = O.select(O.andB(XNeg, IsOdd), O.bor(R, O.lit(SignBit)), R);
+    auto Negate = O.andB(XNeg, IsOdd);
+    auto Negated = O.bor(R, O.lit(SignBit));
+    R = O.select(Negate, Negated, R);
     // A finite negative base to a non-integer power has no real value.
-    auto FiniteNonZero = O.andB(O.ult(O.lit(0), Mag), O.ult(Mag, O.lit(InfBits)));
-    auto NoRealValue = O.andB(O.andB(XNeg, FiniteNonZero), O.notB(IsInt));
+    auto NonZero = O.ult(O.lit(0), Mag);
+    auto Finite = O.ult(Mag, O.lit(InfBits));
+    auto NegFinite = O.andB(XNeg, O.andB(NonZero, Finite));
+    auto NoRealValue = O.andB(NegFinite, O.notB(IsInt));
     R = O.select(NoRealValue, O.lit(QNaNBits), R);
   }
   // s = +-inf: 0 or inf by which side of 1 |x| is on (|x| = 1 gives 1).
-  R = O.select(O.andB(SInf, O.notB(MagIsOne)),
-               O.select(Invert, O.lit(InfBits), O.lit(0)), R);
+  auto InfLimit = O.andB(SInf, O.notB(MagIsOne));
+  auto Limit = O.select(Invert, O.lit(InfBits), O.lit(0));
+  R = O.select(InfLimit, Limit, R);
   auto SNaN = O.ult(O.lit(InfBits), SMag);
   auto AnyNaN = SNaN;
   if (F.BaseMayBeNaN)

@@ -14,6 +14,16 @@
 extern "C" {
 #endif
 
+/* Per-function control of the compiler plugin: opt a function in even
+ * without -fast-specular, or out of it. */
+#if defined(__clang__)
+#define FASTPOW_ENABLE __attribute__((annotate("fastpow")))
+#define FASTPOW_DISABLE __attribute__((annotate("no-fastpow")))
+#else
+#define FASTPOW_ENABLE
+#define FASTPOW_DISABLE
+#endif
+
 /* Largest value of the 8.16 exponent register (255 + 65535/65536). */
 #define FASTPOW_FIXED_MAX 0x00FFFFFFu
 

@@ -15,6 +15,6 @@
 define float @f(float %x) {
   %lo = call float @llvm.minnum.f32(float %x, float 1.0)
   %c = call float @llvm.maxnum.f32(float %lo, float 0.0)
-  %r = call float @llvm.pow.f32(float %c, float 1.0e+01)
+  %r = call float @llvm.pow.f32(float %c, float 1.050000e+01)
   ret float %r
 }

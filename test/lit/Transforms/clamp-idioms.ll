@@ -63,20 +63,20 @@ define float @max_then_min_swapped(float %x) {
 define float @maximum_minimum_nnan_source(float nofpclass(nan) %x) {
   %hi = call float @llvm.maximum.f32(float %x, float 0.0)
   %c = call float @llvm.minimum.f32(float %hi, float 1.0)
-  %r = call float @llvm.pow.f32(float %c, float 1.0e+01)
+  %r = call float @llvm.pow.f32(float %c, float 1.050000e+01)
   ret float %r
 }
 
 ; x > 0 ? x : 0 (NaN goes to 0), then x > 1 ? 1 : x.
 ; CHECK-LABEL: @select_ogt(
 ; CHECK-NOT:   call float @llvm.pow
-; CHECK:       mul nuw i64 %{{.*}}, 655360
+; CHECK:       mul nuw i64 %{{.*}}, 688128
 define float @select_ogt(float %x) {
   %pos = fcmp ogt float %x, 0.0
   %lo = select i1 %pos, float %x, float 0.0
   %big = fcmp ogt float %lo, 1.0
   %c = select i1 %big, float 1.0, float %lo
-  %r = call float @llvm.pow.f32(float %c, float 1.0e+01)
+  %r = call float @llvm.pow.f32(float %c, float 1.050000e+01)
   ret float %r
 }
 
@@ -89,7 +89,7 @@ define float @select_swapped_compare(float %x) {
   %lo = select i1 %pos, float %x, float 0.0
   %big = fcmp olt float 1.0, %lo
   %c = select i1 %big, float 1.0, float %lo
-  %r = call float @llvm.pow.f32(float %c, float 1.0e+01)
+  %r = call float @llvm.pow.f32(float %c, float 1.050000e+01)
   ret float %r
 }
 
@@ -101,7 +101,7 @@ define float @select_ult_inverted(float %x) {
   %neg = fcmp ult float %x, 0.0
   %lo = select i1 %neg, float 0.0, float %x
   %c = call float @llvm.minnum.f32(float %lo, float 1.0)
-  %r = call float @llvm.pow.f32(float %c, float 1.0e+01)
+  %r = call float @llvm.pow.f32(float %c, float 1.050000e+01)
   ret float %r
 }
 
@@ -111,7 +111,7 @@ define float @select_ult_inverted(float %x) {
 ; CHECK:       mul nuw i64
 define float @nofpclass_and_min(float nofpclass(nan ninf nnorm nsub) %x) {
   %c = call float @llvm.minnum.f32(float %x, float 1.0)
-  %r = call float @llvm.pow.f32(float %c, float 1.0e+01)
+  %r = call float @llvm.pow.f32(float %c, float 1.050000e+01)
   ret float %r
 }
 
@@ -122,7 +122,7 @@ define float @nofpclass_and_min(float nofpclass(nan ninf nnorm nsub) %x) {
 define float @fabs_min(float nofpclass(nan) %x) {
   %a = call float @llvm.fabs.f32(float %x)
   %c = call float @llvm.minnum.f32(float %a, float 1.0)
-  %r = call float @llvm.pow.f32(float %c, float 1.0e+01)
+  %r = call float @llvm.pow.f32(float %c, float 1.050000e+01)
   ret float %r
 }
 
@@ -143,7 +143,7 @@ b:
   br label %join
 join:
   %c = phi float [ %ca2, %a ], [ %cb2, %b ]
-  %r = call float @llvm.pow.f32(float %c, float 1.0e+01)
+  %r = call float @llvm.pow.f32(float %c, float 1.050000e+01)
   ret float %r
 }
 

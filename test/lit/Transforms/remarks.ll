@@ -4,14 +4,14 @@
 ; RUN: %fastpow-opt -passes=fastpow -pass-remarks-output=%t.yaml -disable-output %s
 ; RUN: FileCheck --check-prefix=YAML %s < %t.yaml
 
-; CHECK: remark: shade.c:3:10: replaced 'powf' with the Fastpow integer sequence (lowering inline-integer, exponent 6.35 = 0x06599a in 8.16, max abs error 0.0197)
+; CHECK: remark: shade.c:3:10: replaced 'powf' (lowering inline-integer, exponent 6.35 = 0x06599a in 8.16, max abs error 0.0197; left out: range guard, exponent conversion, s == 0 case)
 
 ; YAML:      --- !Passed
 ; YAML-NEXT: Pass:            fastpow
 ; YAML-NEXT: Name:            Transformed
 ; YAML:      Function:        shade
 ; YAML:      - Lowering:        inline-integer
-; YAML:      - Fixed8_16:       '0x06599a'
+; YAML:      - ExponentKind:    'exponent 6.35 = 0x06599a in 8.16'
 ; YAML:      - MaxAbsError:     '0.0197'
 
 define float @shade(float %x) !dbg !5 {

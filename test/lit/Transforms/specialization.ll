@@ -12,7 +12,7 @@
 define float @interior_base(float %x) {
   %lo = call float @llvm.maxnum.f32(float %x, float 0.25)
   %c = call float @llvm.minnum.f32(float %lo, float 0.5)
-  %r = call float @llvm.pow.f32(float %c, float 1.0e+01)
+  %r = call float @llvm.pow.f32(float %c, float 1.050000e+01)
   ret float %r
 }
 
@@ -29,7 +29,7 @@ define float @interior_base(float %x) {
 define float @full_range(float %x) {
   %lo = call float @llvm.maxnum.f32(float %x, float 0.0)
   %c = call float @llvm.minnum.f32(float %lo, float 1.0)
-  %r = call float @llvm.pow.f32(float %c, float 1.0e+01)
+  %r = call float @llvm.pow.f32(float %c, float 1.050000e+01)
   ret float %r
 }
 
@@ -52,6 +52,6 @@ define float @exponent_zero(float %x) {
 define float @no_subnormals(float nofpclass(sub) %x) {
   %lo = call float @llvm.maxnum.f32(float %x, float 0.0)
   %c = call float @llvm.minnum.f32(float %lo, float 1.0)
-  %r = call float @llvm.pow.f32(float %c, float 1.0e+01)
+  %r = call float @llvm.pow.f32(float %c, float 1.050000e+01)
   ret float %r
 }

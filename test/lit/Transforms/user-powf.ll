@@ -4,11 +4,11 @@
 
 ; REMARK: left 'powf' alone: it calls a pow defined in this module, not the library's
 ; CHECK-LABEL: @caller(
-; CHECK:       call float @powf(float %c, float 1.000000e+01)
+; CHECK:       call float @powf(float %c, float 1.050000e+01)
 define float @caller(float %x) {
   %lo = call float @llvm.minnum.f32(float %x, float 1.0)
   %c = call float @llvm.maxnum.f32(float %lo, float 0.0)
-  %r = call float @powf(float %c, float 1.0e+01)
+  %r = call float @powf(float %c, float 1.050000e+01)
   ret float %r
 }
 

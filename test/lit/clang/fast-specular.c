@@ -14,15 +14,19 @@
 // FAST:       ret float
 // OFF-LABEL:  @spec(
 // OFF:        call float @powf(
-// REMARK:     fast-specular.c:[[@LINE+3]]:10: remark: replaced 'powf' with the Fastpow integer sequence
+// REMARK:     fast-specular.c:[[@LINE+3]]:10: remark: replaced 'powf' (lowering inline-integer
 // O0:         fast-specular.c:[[@LINE+2]]:10: remark: left 'powf' alone: the function is optnone
 float spec(float d) {
   return powf(fmaxf(fminf(d, 1.f), 0.f), 6.35f);
 }
 
+// Nothing known of d: the fast path where d is in [0, 1], powf elsewhere.
 // FAST-LABEL: @raw(
-// FAST:       call float @powf(float noundef %{{.*}}, float noundef 0x4019666660000000)
-// REMARK:     fast-specular.c:[[@LINE+2]]:10: remark: left 'powf' alone: the base is not proven to lie in [0, 1] (it may be NaN, below 0, above 1)
+// FAST:       fcmp oge float %{{.*}}, 0.000000e+00
+// FAST:       fcmp ole float %{{.*}}, 1.000000e+00
+// FAST:       and i32 %{{.*}}, 8388607
+// FAST:       call float @powf(float noundef %{{.*}}, float noundef 0x4019666660000000){{.*}}!fastpow.cold
+// REMARK:     fast-specular.c:[[@LINE+2]]:10: remark: replaced 'powf' (lowering guarded-inline-integer, exponent 6.35 = 0x06599a in 8.16, max abs error 0.0197; guarded by x >= 0, x <= 1; the original call otherwise
 float raw(float d) {
   return powf(d, 6.35f);
 }
@@ -30,11 +34,17 @@ float raw(float d) {
 // A clamp in an inline helper is seen after inlining, by the second run.
 // FAST-LABEL: @through_helper(
 // FAST-NOT:   call {{.*}}@powf
-// s = 10 is 0xA0000 in 8.16; InstCombine folds (L * 0xA0000) >> 9 to L * 1280.
-// FAST:       mul i32 %{{.*}}, 1280
+// s = 10 is an integer with a short chain: x^2, x^4, x^8, x^8 * x^2.
+// FAST:       fmul float
 // FAST-NOT:   call {{.*}}@powf
 static inline float clamp01(float x) { return fminf(fmaxf(x, 0.f), 1.f); }
 float through_helper(float d) { return powf(clamp01(d), 10.f); }
+float through_helper_datapath(float d) { return powf(clamp01(d), 10.5f); }
+
+// FAST-LABEL: @through_helper_datapath(
+// FAST-NOT:   call {{.*}}@powf
+// FAST:       and i32 %{{.*}}, 8388607
+// FAST-NOT:   call {{.*}}@powf
 
 // -fno-builtin-powf and a local definition are left alone (see leave-alone.ll).
 // O0-LABEL: @spec(

@@ -1,0 +1,70 @@
+//===- lib/Options.cpp - What the user asked fastpow to do -----------------===//
+
+#include "Options.h"
+
+#include "llvm/ADT/StringSwitch.h"
+#include "llvm/Support/FormatVariadic.h"
+
+#include <optional>
+
+using namespace llvm;
+
+namespace fastpow {
+
+StringRef policyName(MissingFactPolicy P) {
+  switch (P) {
+  case MissingFactPolicy::Guard:
+    return "guard";
+  case MissingFactPolicy::Total:
+    return "total";
+  case MissingFactPolicy::Leave:
+    return "leave";
+  }
+  return "guard";
+}
+
+static Error invalid(StringRef Param, StringRef Why) {
+  return make_error<StringError>(
+      formatv("invalid fastpow pass parameter '{0}': {1} (expected "
+              "policy=guard|total|leave, double, no-double, max-chain=N, "
+              "opt-in-only, no-missed-remarks)",
+              Param, Why)
+          .str(),
+      inconvertibleErrorCode());
+}
+
+Expected<FastpowOptions> parseFastpowOptions(StringRef Params) {
+  FastpowOptions Opts;
+  while (!Params.empty()) {
+    StringRef Param;
+    std::tie(Param, Params) = Params.split(';');
+    if (Param.consume_front("policy=")) {
+      auto Policy = StringSwitch<std::optional<MissingFactPolicy>>(Param)
+                        .Case("guard", MissingFactPolicy::Guard)
+                        .Case("total", MissingFactPolicy::Total)
+                        .Case("leave", MissingFactPolicy::Leave)
+                        .Default(std::nullopt);
+      if (!Policy)
+        return invalid(Param, "unknown policy");
+      Opts.Policy = *Policy;
+    } else if (Param.consume_front("max-chain=")) {
+      unsigned N;
+      if (Param.getAsInteger(10, N) || N > 64)
+        return invalid(Param, "not a number of multiplies in 0..64");
+      Opts.MaxChainMultiplies = N;
+    } else if (Param == "double") {
+      Opts.AllowDouble = true;
+    } else if (Param == "no-double") {
+      Opts.AllowDouble = false;
+    } else if (Param == "opt-in-only") {
+      Opts.OptInOnly = true;
+    } else if (Param == "no-missed-remarks") {
+      Opts.ReportMissed = false;
+    } else {
+      return invalid(Param, "unknown parameter");
+    }
+  }
+  return Opts;
+}
+
+} // namespace fastpow

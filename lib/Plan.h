@@ -1,0 +1,68 @@
+//===- lib/Plan.h - What fastpow will do with one call -----------*- C++ -*-===//
+//
+// The planner (Planner.cpp) turns a pow call and the options into a Plan;
+// the lowering (Lowering.cpp) carries it out; the pass reports it.
+//
+//===----------------------------------------------------------------------===//
+
+#ifndef FASTPOW_PLAN_H
+#define FASTPOW_PLAN_H
+
+#include "fastpow/Datapath.h"
+
+#include "llvm/ADT/SmallVector.h"
+#include "llvm/ADT/StringRef.h"
+
+#include <string>
+
+namespace fastpow {
+
+enum class Strategy {
+  FoldToOne, // s == 0: pow(x, 0) is 1 for every x.
+  Chain,     // Small integer s: a multiply chain, valid for every x.
+  Datapath,  // The Fastpow sequence, guarded where facts are missing.
+  Total,     // The branch-free form for every x (float only).
+};
+
+struct Plan {
+  Strategy How = Strategy::Datapath;
+  bool IsDouble = false;
+
+  // The exponent.
+  bool ExponentIsConstant = true;
+  double Exponent = 0;  // When constant.
+  uint32_t Fixed = 0;   // Its register value, when constant.
+  unsigned ChainN = 0;  // Strategy::Chain.
+  const Core *C = &PaperCore;
+
+  // Run-time checks the facts did not settle (Strategy::Datapath); any of
+  // them failing takes the original call on a cold path.
+  bool GuardLow = false;      // x >= 0
+  bool GuardHigh = false;     // x <= 1
+  bool GuardNaN = false;      // x is not NaN (when both bounds are proven)
+  bool GuardExponent = false; // 0 <= s < 256 for a run-time s
+
+  SiteFacts Facts;
+  /// Pieces the emitted code leaves out because the facts settle them.
+  llvm::SmallVector<llvm::StringRef, 8> LeftOut;
+
+  bool guarded() const { return GuardLow || GuardHigh || GuardNaN || GuardExponent; }
+};
+
+/// A plan, or why there is none.
+struct Decision {
+  Plan P;
+  const char *MissedName = nullptr; // Set when the call is left alone.
+  std::string Reason;
+
+  static Decision leave(const char *Name, std::string Why) {
+    Decision D;
+    D.MissedName = Name;
+    D.Reason = std::move(Why);
+    return D;
+  }
+};
+
+} // namespace fastpow
+
+#endif // FASTPOW_PLAN_H

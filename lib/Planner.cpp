@@ -1,0 +1,185 @@
+//===- lib/Planner.cpp - Deciding what to do with a pow call ---------------===//
+
+#include "Planner.h"
+#include "BaseRange.h"
+#include "Lowering.h"
+
+#include "llvm/ADT/StringExtras.h"
+#include "llvm/IR/Constants.h"
+#include "llvm/IR/Operator.h"
+#include "llvm/IR/PatternMatch.h"
+
+#include <cmath>
+#include <optional>
+
+using namespace llvm;
+using namespace llvm::PatternMatch;
+
+namespace fastpow {
+namespace {
+
+/// The exponent's value when it is a constant (or a splat), as a double.
+std::optional<double> constantExponent(const Value *S) {
+  const APInt *I;
+  if (match(S, m_APInt(I)))
+    return double(I->getSExtValue());
+  const APFloat *F;
+  if (match(S, m_APFloat(F))) {
+    APFloat D = *F;
+    bool LosesInfo;
+    D.convert(APFloat::IEEEdouble(), APFloat::rmNearestTiesToEven, &LosesInfo);
+    return D.convertToDouble();
+  }
+  return std::nullopt;
+}
+
+std::string baseGaps(const FPRange &Base) {
+  SmallVector<StringRef, 3> Gaps;
+  if (Base.MayBeNaN)
+    Gaps.push_back("NaN");
+  if (Base.Lo < 0.0)
+    Gaps.push_back("below 0");
+  if (Base.Hi > 1.0)
+    Gaps.push_back("above 1");
+  return "the base is not proven to lie in [0, 1] (it may be " +
+         join(Gaps, ", ") + ")";
+}
+
+/// The branch-free form: only what the base's range leaves open.
+Decision planTotal(Plan Pl, const FPRange &Base) {
+  Pl.How = Strategy::Total;
+  Pl.C = &WideCore;
+  SiteFacts &F = Pl.Facts;
+  F.BaseMayBeNegative = Base.Lo < 0.0;
+  F.BaseMayBeAboveOne = Base.Hi > 1.0;
+  F.BaseMayBeNaN = Base.MayBeNaN;
+  F.BaseMayBeSubnormal = Base.mayBeSubnormal() || F.BaseMayBeAboveOne;
+  F.BaseMayBeZero = Base.mayBeZero();
+  F.BaseMayBeOne = Base.mayBeOne();
+  if (!F.BaseMayBeNegative)
+    Pl.LeftOut.push_back("negative-base handling");
+  if (!F.BaseMayBeAboveOne)
+    Pl.LeftOut.push_back("reciprocal for |x| > 1");
+  if (!F.BaseMayBeNaN)
+    Pl.LeftOut.push_back("NaN-base check");
+  if (!F.BaseMayBeSubnormal)
+    Pl.LeftOut.push_back("subnormal renormalization");
+  Decision D;
+  D.P = Pl;
+  return D;
+}
+
+} // namespace
+
+Decision planPow(const PowCall &P, const TargetLibraryInfo &TLI,
+                 const SimplifyQuery &SQ, const FastpowOptions &Opts) {
+  if (const char *Why = whyNotMathPow(P, TLI))
+    return Decision::leave("NotMathPow", Why);
+
+  Type *Ty = P.Call->getType();
+  if (isa<ScalableVectorType>(Ty))
+    return Decision::leave("UnsupportedType", "scalable vectors are not supported");
+  Type *Elt = Ty->getScalarType();
+  if (!Elt->isFloatTy() && !Elt->isDoubleTy())
+    return Decision::leave("UnsupportedType",
+                           "only float and double pow are transformed");
+
+  Plan Pl;
+  Pl.IsDouble = Elt->isDoubleTy();
+  FastMathFlags FMF = cast<FPMathOperator>(P.Call)->getFastMathFlags();
+  if (Pl.IsDouble && !Opts.AllowDouble && !FMF.approxFunc())
+    return Decision::leave(
+        "DoubleNotAllowed",
+        "double pow is computed in single precision only with "
+        "-fast-specular-double (fastpow<double>) or afn on the call");
+
+  // Exponents that need no approximation at all.
+  std::optional<double> S = constantExponent(P.exponent());
+  Pl.ExponentIsConstant = S.has_value();
+  if (S) {
+    Pl.Exponent = *S;
+    if (*S == 0) {
+      Pl.How = Strategy::FoldToOne;
+      Decision D;
+      D.P = Pl;
+      return D;
+    }
+    if (*S >= 1 && *S < 4294967296.0 && std::floor(*S) == *S &&
+        chainMultiplies(unsigned(*S)) <= Opts.MaxChainMultiplies) {
+      Pl.How = Strategy::Chain;
+      Pl.ChainN = unsigned(*S);
+      Decision D;
+      D.P = Pl;
+      return D;
+    }
+  }
+
+  FPRange Base = computeFPRange(P.base(), SQ.getWithInstruction(P.Call));
+  if (FMF.noNaNs()) // A NaN argument would make the call poison.
+    Base.MayBeNaN = false;
+  bool TotalAllowed = Opts.Policy == MissingFactPolicy::Total && !Pl.IsDouble &&
+                      !P.hasIntegerExponent();
+
+  // The exponent must fit a core: constants below 65536 (256 for double),
+  // run-time ones below 256 behind a guard.
+  if (S) {
+    double Limit = Pl.IsDouble ? PaperCore.ExponentLimit : WideCore.ExponentLimit;
+    if (!(*S > 0 && *S < Limit)) {
+      if (TotalAllowed)
+        return planTotal(Pl, Base);
+      return Decision::leave(
+          "ExponentOutOfRange",
+          std::string("the exponent is outside (0, ") +
+              (Pl.IsDouble ? "256" : "65536") + ")" +
+              (Pl.IsDouble ? "" : "; policy=total takes it"));
+    }
+    Pl.C = *S < PaperCore.ExponentLimit ? &PaperCore : &WideCore;
+    Pl.Fixed = exponentToFixed(APFloat(*S), Pl.C->FixedMax);
+  } else {
+    if (Opts.Policy == MissingFactPolicy::Leave)
+      return Decision::leave("ExponentNotConstant",
+                             "the exponent is not a compile-time constant "
+                             "(policy=leave)");
+    if (TotalAllowed)
+      return planTotal(Pl, Base);
+    Pl.GuardExponent = true;
+  }
+
+  // The base must be in [0, 1].
+  if (!Base.inUnitInterval()) {
+    if (Opts.Policy == MissingFactPolicy::Leave)
+      return Decision::leave("BaseNotInUnitInterval", baseGaps(Base));
+    if (TotalAllowed)
+      return planTotal(Pl, Base);
+    Pl.GuardLow = Base.Lo < 0.0;
+    Pl.GuardHigh = Base.Hi > 1.0;
+    Pl.GuardNaN = Base.MayBeNaN && !Pl.GuardLow && !Pl.GuardHigh;
+    // Past the guard the base is in [0, 1] and not NaN.
+    Base.Lo = std::max(Base.Lo, 0.0);
+    Base.Hi = std::min(Base.Hi, 1.0);
+    Base.MayBeNaN = false;
+  }
+
+  SiteFacts &F = Pl.Facts;
+  F.BaseMayBeSubnormal = Base.mayBeSubnormal();
+  F.BaseMayBeZero = Base.mayBeZero();
+  F.BaseMayBeOne = Base.mayBeOne();
+  F.ExponentMayBeZero = !S; // A positive constant is never 0 in the register.
+  if (!Pl.guarded())
+    Pl.LeftOut.push_back("range guard");
+  if (S)
+    Pl.LeftOut.push_back("exponent conversion");
+  if (!F.BaseMayBeSubnormal)
+    Pl.LeftOut.push_back("subnormal renormalization");
+  if (!F.BaseMayBeZero)
+    Pl.LeftOut.push_back("x == 0 case");
+  if (!F.BaseMayBeOne)
+    Pl.LeftOut.push_back("x == 1 case");
+  if (!F.ExponentMayBeZero)
+    Pl.LeftOut.push_back("s == 0 case");
+  Decision D;
+  D.P = Pl;
+  return D;
+}
+
+} // namespace fastpow
