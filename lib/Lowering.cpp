@@ -11,11 +11,14 @@
 #include "fastpow/Chain.h"
 #include "fastpow/ScalarOps.h"
 
+#include "llvm/ADT/ScopeExit.h"
+#include "llvm/Analysis/InstSimplifyFolder.h"
 #include "llvm/IR/IRBuilder.h"
 #include "llvm/IR/Instructions.h"
 #include "llvm/IR/MDBuilder.h"
 #include "llvm/IR/Operator.h"
 #include "llvm/Transforms/Utils/BasicBlockUtils.h"
+#include "llvm/Transforms/Utils/Local.h"
 
 using namespace llvm;
 
@@ -149,7 +152,19 @@ bool isColdCall(const CallInst &CI) { return CI.getMetadata(ColdCallKind); }
 
 void lowerPow(const PowCall &P, const Plan &Pl) {
   CallInst *CI = P.Call;
-  IRBuilder<> B(CI); // Every emitted instruction takes the call's location.
+  // InstSimplify folds what the facts and a constant exponent settle (a
+  // select on a known condition, x & ~0, ...); what is left unused after
+  // that is deleted below, so only the pieces the site needs remain.
+  SmallVector<Instruction *, 64> Emitted;
+  IRBuilder<InstSimplifyFolder, IRBuilderCallbackInserter> B(
+      CI->getContext(), InstSimplifyFolder(CI->getDataLayout()),
+      IRBuilderCallbackInserter([&](Instruction *I) { Emitted.push_back(I); }));
+  B.SetInsertPoint(CI); // Every emitted instruction takes the call's location.
+  auto DeleteUnused = make_scope_exit([&] {
+    for (Instruction *I : reverse(Emitted))
+      if (isInstructionTriviallyDead(I))
+        I->eraseFromParent();
+  });
 
   if (!Pl.guarded()) {
     Value *Result = emitFastPath(B, P, Pl);
@@ -165,6 +180,7 @@ void lowerPow(const PowCall &P, const Plan &Pl) {
   Instruction *ThenTerm, *ElseTerm;
   SplitBlockAndInsertIfThenElse(InDomain, CI, &ThenTerm, &ElseTerm, Weights);
   BasicBlock *Tail = CI->getParent();
+  Tail->setName("fastpow.join");
   ThenTerm->getParent()->setName("fastpow.fast");
   ElseTerm->getParent()->setName("fastpow.libcall");
   CI->moveBefore(*ElseTerm->getParent(), ElseTerm->getIterator());

@@ -1,27 +1,37 @@
 //===- test/exec/ExecTest.cpp - Compiled code == runtime reference ---------===//
 //
-// kernels.c compiled by clang with -fast-specular must return exactly the
-// reference's bits (scalar and vectorized code); compiled without it, exactly
-// libm's. Inputs: every float in [0, 1] through the vectorized kernels, and
-// over 10^7 chosen inputs (every segment boundary, the underflow edge of each
+// Kernels compiled by clang with -fast-specular must return exactly the
+// reference's bits inside the transformed domain and exactly libm's outside
+// it (the guard's cold path); compiled without the flag, exactly libm's.
+// Inputs: every float in [0, 1] through the vectorized loops, and over 10^7
+// chosen inputs (every segment boundary, the underflow edge of each
 // exponent, values the clamp folds, random bits) through the scalar ones.
 //
 //===----------------------------------------------------------------------===//
 
-#include "fastpow/fastpow.h"
 #include "fastpow/FloatBits.h"
+#include "fastpow/fastpow.h"
 
 #include <algorithm>
+#include <cerrno>
 #include <cmath>
 #include <cstdint>
 #include <cstdio>
 #include <cstring>
+#include <functional>
 #include <random>
 #include <vector>
 
+using fastpow::bitsOf;
+using fastpow::floatOf;
+
 #define EXPONENTS(X)                                                           \
   X(s0, 0.0f) X(shalf, 0.5f) X(s3, 3.0f) X(s635, 6.35f) X(s10, 10.0f)          \
-  X(s60, 60.0f) X(s255, 255.99998f)
+  X(s60, 60.0f) X(s255, 255.99998f) X(s1000, 1000.0f)
+
+struct material {
+  float kd, shininess;
+};
 
 extern "C" {
 #define DECLARE(name, s)                                                       \
@@ -31,43 +41,41 @@ extern "C" {
   void libm_row_##name(float *, const float *, int);
 EXPONENTS(DECLARE)
 float fast_clamp(float);
+float fast_below_only(float);
+float libm_below_only(float);
+float fast_material(const material *, float);
+double fast_dbl(double);
+float fast_powi100(float);
+float fast_std_pow(float);
+float fast_total_any(float);
+float fast_total_runtime(float, float);
 }
-
-using fastpow::bitsOf;
-using fastpow::floatOf;
 
 namespace {
 
-using Scalar = float (*)(float);
-using Row = void (*)(float *, const float *, int);
-
-struct Kernel {
-  const char *Name;
-  float S;
-  Scalar Fast, Libm;
-  Row FastRow, LibmRow;
-};
-
-const Kernel Kernels[] = {
-#define ENTRY(name, s) {#name, s, fast_##name, libm_##name, fast_row_##name, libm_row_##name},
-    EXPONENTS(ENTRY)};
-
-// The kernels' own clamp, compiled by clang as they are.
-float clamp01(float D) { return fast_clamp(D); }
-
 unsigned Passed = 0, Failed = 0;
 
-void check(bool OK, const char *What, const Kernel &K, uint64_t Count,
-           float BadInput, float Got, float Want) {
-  if (OK) {
-    ++Passed;
-    std::printf("PASS %-28s %-6s %llu inputs\n", What, K.Name,
-                (unsigned long long)Count);
-    return;
+void report(bool OK, const char *What, const char *Name, const char *Detail) {
+  (OK ? Passed : Failed)++;
+  std::printf("%s %-34s %-12s %s\n", OK ? "PASS" : "FAIL", What, Name, Detail);
+}
+
+/// Compares Got(x) and Want(x) bit for bit over \p In; NaNs match any NaN.
+void expectSameBits(const char *What, const char *Name, const std::vector<float> &In,
+                    const std::function<float(float)> &Got,
+                    const std::function<float(float)> &Want) {
+  for (float X : In) {
+    float G = Got(X), W = Want(X);
+    if (bitsOf(G) != bitsOf(W) && !(std::isnan(G) && std::isnan(W))) {
+      char Detail[160];
+      std::snprintf(Detail, sizeof Detail, "input %a (bits %08x): got %a, want %a",
+                    X, bitsOf(X), G, W);
+      return report(false, What, Name, Detail);
+    }
   }
-  ++Failed;
-  std::printf("FAIL %-28s %-6s input %a (bits %08x): got %a, want %a\n", What,
-              K.Name, BadInput, bitsOf(BadInput), Got, Want);
+  char Detail[64];
+  std::snprintf(Detail, sizeof Detail, "%zu inputs", In.size());
+  report(true, What, Name, Detail);
 }
 
 /// Over 10^7 inputs that exercise every decision in the datapath.
@@ -82,19 +90,18 @@ std::vector<float> chosenInputs() {
         if (B >= 0 && B <= 0x3F800000)
           In.push_back(floatOf(uint32_t(B)));
       }
-  // The underflow edge x = 2^(-126/s) of each exponent, +-2000 ulps.
-  for (const Kernel &K : Kernels) {
-    if (K.S == 0)
-      continue;
-    uint32_t Edge = bitsOf(std::pow(2.0f, -126.0f / K.S));
+  // The underflow edge x = 2^(-126/s) of several exponents, +-2000 ulps.
+  for (float S : {0.5f, 6.35f, 47.3f, 60.0f, 100.0f, 255.99998f, 1000.0f}) {
+    uint32_t Edge = bitsOf(std::pow(2.0f, -126.0f / S));
     for (int D = -2000; D <= 2000; ++D)
       In.push_back(floatOf(Edge + D));
   }
-  // What the clamp folds: 0, -0, 1, beyond, NaN, infinities, subnormals.
-  for (float F : {0.0f, -0.0f, 1.0f, 1.0000001f, 2.0f, -1e-30f, -1.0f, 1e30f,
-                  INFINITY, -INFINITY, NAN, 1e-45f, 1e-40f, 1.1754942e-38f})
+  // What a clamp or guard folds: 0, -0, 1, beyond, NaN, infinities, ...
+  for (float F : {0.0f, -0.0f, 1.0f, 1.0000001f, 1.0000002f, 2.0f, -1e-30f,
+                  -1.0f, 1e10f, 1e30f, INFINITY, -INFINITY, NAN, -NAN, 1e-45f,
+                  1e-40f, 1.1754942e-38f})
     In.push_back(F);
-  // Random bit patterns in [0, 1] and anywhere, to 10^7 + in total.
+  // Random bit patterns in [0, 1] and anywhere, to 10^7 in total.
   std::mt19937 Rng(20261214);
   std::uniform_int_distribution<uint32_t> Unit(0, 0x3F800000), Any;
   while (In.size() < 9000000)
@@ -104,70 +111,153 @@ std::vector<float> chosenInputs() {
   return In;
 }
 
-void checkScalar(const Kernel &K, const std::vector<float> &In) {
-  uint32_t S16 = fastpow_exponent_to_fixed(K.S);
-  for (float X : In) {
-    float Got = K.Fast(X), Want = fastpow_fixed(clamp01(X), S16);
-    if (bitsOf(Got) != bitsOf(Want))
-      return check(false, "scalar == reference", K, 0, X, Got, Want);
-  }
-  check(true, "scalar == reference", K, In.size(), 0, 0, 0);
+struct ConstantKernel {
+  const char *Name;
+  float S;
+  float (*Fast)(float), (*Libm)(float);
+  void (*FastRow)(float *, const float *, int), (*LibmRow)(float *, const float *, int);
+};
 
-  for (float X : In) {
-    // fmaxf(-0, +0) may be either zero; powf(+-0, s) then differs in sign
-    // only for odd integer s, so zeros are compared by value.
-    float Got = K.Libm(X), Want = ::powf(clamp01(X), K.S);
-    if (bitsOf(Got) != bitsOf(Want) && !(Got == 0 && Want == 0))
-      return check(false, "without flag == libm powf", K, 0, X, Got, Want);
-  }
-  check(true, "without flag == libm powf", K, In.size(), 0, 0, 0);
+const ConstantKernel Kernels[] = {
+#define ENTRY(name, s) {#name, s, fast_##name, libm_##name, fast_row_##name, libm_row_##name},
+    EXPONENTS(ENTRY)};
+
+/// The reference for powf(clamp01(x), s) as the pass lowers it: a multiply
+/// chain for small integers, the paper's core below 256, the wide above.
+float referenceFor(float S, float X) {
+  if (S == 3.0f || S == 10.0f)
+    return fastpow_chain_f32(X, unsigned(S));
+  if (S >= 256.0f)
+    return fastpowf_wide(X, S);
+  return fastpowf(X, S);
 }
 
-void checkRowsExhaustive(const Kernel &K) {
+void checkConstantKernel(const ConstantKernel &K, const std::vector<float> &In) {
+  expectSameBits("clamped, fast == reference", K.Name, In, K.Fast,
+                 [&](float X) { return referenceFor(K.S, fast_clamp(X)); });
+  // fmaxf(-0, +0) may be either zero, and powf(+-0, s) differs in sign only
+  // for odd integer s: zeros compare by value there.
+  expectSameBits("without flag == libm powf", K.Name, In, K.Libm, [&](float X) {
+    float Got = K.Libm(X), Want = ::powf(fast_clamp(X), K.S);
+    return Got == 0 && Want == 0 ? Got : Want;
+  });
+}
+
+void checkRowExhaustive(const ConstantKernel &K) {
   // Every float in [0, 1], in chunks, through the vectorized loop.
   const uint32_t Chunk = 1u << 20, End = 0x3F800001;
   std::vector<float> In(Chunk), Out(Chunk);
-  uint32_t S16 = fastpow_exponent_to_fixed(K.S);
   for (uint32_t Begin = 0; Begin < End; Begin += Chunk) {
     int N = int(std::min(Chunk, End - Begin));
     for (int I = 0; I < N; ++I)
       In[I] = floatOf(Begin + I);
     K.FastRow(Out.data(), In.data(), N);
-    for (int I = 0; I < N; ++I) {
-      uint32_t Want = fastpow_bits(Begin + I, S16);
-      if (bitsOf(Out[I]) != Want)
-        return check(false, "vector loop == reference", K, 0, In[I], Out[I],
-                     floatOf(Want));
-    }
+    for (int I = 0; I < N; ++I)
+      if (bitsOf(Out[I]) != bitsOf(referenceFor(K.S, In[I]))) {
+        char Detail[96];
+        std::snprintf(Detail, sizeof Detail, "input %a: got %a", In[I], Out[I]);
+        return report(false, "vector loop == reference", K.Name, Detail);
+      }
   }
-  check(true, "vector loop == reference", K, End, 0, 0, 0);
+  report(true, "vector loop == reference", K.Name, "every float in [0, 1]");
 }
 
-void checkApproximationIsInUse(const Kernel &K) {
-  // Over (0, 1): within the bound of docs/ACCURACY.md, and not libm.
+void checkErrorBound(const char *Name, const std::function<float(float)> &Fast,
+                     float S) {
+  // Over (0, 1): within the bound of docs/ACCURACY.md.
   double Worst = 0;
   for (uint32_t B = 1; B < 0x3F800000; B += 61) {
     float X = floatOf(B);
-    Worst = std::max(Worst, std::fabs(double(K.Fast(X)) -
-                                      std::pow(double(X), double(K.S))));
+    Worst = std::max(Worst, std::fabs(double(Fast(X)) - std::pow(double(X), double(S))));
   }
-  std::printf("     max abs error vs double pow over (0, 1), %-6s %.6f\n",
-              K.Name, Worst);
-  bool OK = Worst <= fastpow_max_abs_error() && (K.S == 0 || Worst > 1e-4);
-  check(OK, "error bound, not libm", K, 0x3F800000 / 61, 0, float(Worst), 0);
+  char Detail[64];
+  std::snprintf(Detail, sizeof Detail, "max abs error %.6f", Worst);
+  report(Worst <= fastpow_max_abs_error(), "vs double pow, within bound", Name, Detail);
+}
+
+void checkIssueThreeKernels(const std::vector<float> &In) {
+  // std::max(0.f, d): the fast path in [0, 1], libm's powf above 1.
+  uint32_t S473 = fastpow_exponent_to_fixed(47.3f);
+  auto BelowOnly = [&](float D) {
+    float C = D > 0.f ? D : 0.f;
+    return C <= 1.f ? fastpow_fixed(C, S473) : ::powf(C, 47.3f);
+  };
+  expectSameBits("guarded: reference in, libm out", "below_only", In, fast_below_only, BelowOnly);
+  expectSameBits("guarded: std::pow", "std_pow", In, fast_std_pow, BelowOnly);
+  checkErrorBound("below_only", fast_below_only, 47.3f);
+
+  // A run-time exponent: 8.16 at run time in [0, 256), libm's powf outside.
+  for (float S : {0.0f, 0.5f, 6.35f, 47.3f, 255.9f, 256.0f, 1000.0f, -1.0f, NAN}) {
+    material M{0.5f, S};
+    char Name[32];
+    std::snprintf(Name, sizeof Name, "material %g", S);
+    std::vector<float> Some(In.begin(), In.begin() + 1000000);
+    expectSameBits("runtime exponent", Name, Some,
+                   [&](float D) { return fast_material(&M, D); },
+                   [&](float D) {
+                     float C = fast_clamp(D);
+                     return S >= 0 && S < 256 ? fastpowf(C, S) : ::powf(C, S);
+                   });
+  }
+  // pow(0, 0) = 1 through the run-time path too.
+  material Zero{0.5f, 0.0f};
+  report(fast_material(&Zero, 0.0f) == 1.0f, "runtime exponent 0, base 0", "material", "");
+
+  // double pow, computed in single precision.
+  expectSameBits("double: reference", "dbl", In,
+                 [](float D) { return float(fast_dbl(D)); },
+                 [](float D) {
+                   double C = std::fmax(std::fmin(double(D), 1.0), 0.0);
+                   return float(fastpow_f64(C, 47.3));
+                 });
+  checkErrorBound("dbl", [](float D) { return float(fast_dbl(D)); }, 47.3f);
+
+  // __builtin_powif(x, 100): the datapath with 100 in 8.16.
+  expectSameBits("powi: reference", "powi100", In, fast_powi100,
+                 [](float D) { return fastpow_fixed(fast_clamp(D), 100u << 16); });
+
+  // The total policy: the reference's bits for every input.
+  expectSameBits("total: reference", "total_any", In, fast_total_any,
+                 [](float D) { return fastpowf_total(D, 6.35f); });
+  for (float S : {0.0f, 0.5f, 6.35f, 1000.0f, -2.5f, -3.0f, 3.0f, INFINITY, NAN}) {
+    char Name[32];
+    std::snprintf(Name, sizeof Name, "total s=%g", S);
+    std::vector<float> Some(In.begin(), In.begin() + 1000000);
+    Some.insert(Some.end(), In.end() - 200000, In.end()); // Random bits too.
+    expectSameBits("total: reference", Name, Some,
+                   [&](float D) { return fast_total_runtime(D, S); },
+                   [&](float D) { return fastpowf_total(D, S); });
+  }
+}
+
+void checkErrno() {
+  // A transformed call does not set errno; the guard's cold call (libm)
+  // still does where it runs.
+  errno = 0;
+  volatile float R = fast_s60(1e-10f); // Underflows to 0 in the fast path.
+  report(R == 0.0f && errno == 0, "errno: fast path leaves it", "s60", "");
+  errno = 0;
+  R = libm_s60(1e-10f);
+  report(R == 0.0f && errno == ERANGE, "errno: libm sets ERANGE", "s60", "");
+  errno = 0;
+  R = fast_below_only(1e10f); // Out of the domain: powf overflows.
+  report(std::isinf(R) && errno == ERANGE, "errno: cold call sets ERANGE", "below_only", "");
 }
 
 } // namespace
 
 int main() {
   std::vector<float> In = chosenInputs();
-  for (const Kernel &K : Kernels) {
-    checkScalar(K, In);
-    checkApproximationIsInUse(K);
+  for (const ConstantKernel &K : Kernels) {
+    checkConstantKernel(K, In);
+    if (K.S != 0)
+      checkErrorBound(K.Name, K.Fast, K.S);
   }
-  for (const Kernel &K : Kernels)
-    if (K.S == 6.35f || K.S == 60.0f || K.S == 0.5f)
-      checkRowsExhaustive(K);
+  for (const ConstantKernel &K : Kernels)
+    if (K.S == 6.35f || K.S == 60.0f || K.S == 0.5f || K.S == 1000.0f)
+      checkRowExhaustive(K);
+  checkIssueThreeKernels(In);
+  checkErrno();
   std::printf("exec: %u passed, %u failed\n", Passed, Failed);
   return Failed ? 1 : 0;
 }

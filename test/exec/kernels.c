@@ -1,6 +1,6 @@
 /* Shading kernels for the execution test. Compiled twice by clang with the
- * plugin loaded: with -fast-specular into fast_* and without into libm_*
- * (KERNEL(name) picks the prefix). */
+ * plugin loaded: with -fast-specular (and -fast-specular-double) into fast_*
+ * and without into libm_* (KERNEL(name) picks the prefix). */
 #include <math.h>
 
 #define CLAMP01(d) fmaxf(fminf((d), 1.f), 0.f)
@@ -15,7 +15,7 @@
 
 #define EXPONENTS(X)                                                           \
   X(s0, 0.0f) X(shalf, 0.5f) X(s3, 3.0f) X(s635, 6.35f) X(s10, 10.0f)          \
-  X(s60, 60.0f) X(s255, 255.99998f)
+  X(s60, 60.0f) X(s255, 255.99998f) X(s1000, 1000.0f)
 
 /* The clamp alone, so the test applies exactly the compiled clamp (clang's
  * minnum treats a signaling NaN like a quiet one; glibc's fminf does not). */
@@ -23,3 +23,20 @@ float KERNEL(clamp)(float d) { return CLAMP01(d); }
 
 EXPONENTS(SCALAR)
 EXPONENTS(ROW)
+
+/* std::max(0.f, d) in C: clamped from below only, so guarded. */
+float KERNEL(below_only)(float d) { return powf(d > 0.f ? d : 0.f, 47.3f); }
+
+/* A run-time exponent from a material. */
+struct material {
+  float kd, shininess;
+};
+float KERNEL(material)(const struct material *m, float d) {
+  return powf(CLAMP01(d), m->shininess);
+}
+
+/* double pow with a constant exponent. */
+double KERNEL(dbl)(double d) { return pow(fmax(fmin(d, 1.0), 0.0), 47.3); }
+
+/* -ffast-math's form of an integer exponent. */
+float KERNEL(powi100)(float d) { return __builtin_powif(CLAMP01(d), 100); }

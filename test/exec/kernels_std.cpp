@@ -1,0 +1,7 @@
+// std::pow as C++ shading code writes it: clamped from below only.
+#include <algorithm>
+#include <cmath>
+
+extern "C" float KERNEL(std_pow)(float d) {
+  return std::pow(std::max(0.f, d), 47.3f);
+}

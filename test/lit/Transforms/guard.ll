@@ -1,0 +1,126 @@
+; The default policy: where the IR does not prove the base in [0, 1] or a
+; run-time exponent in [0, 256), the fast path runs behind a check and the
+; original call stays on a cold path, so results outside the domain are
+; exactly libm's. Only the checks the facts leave open are emitted.
+; RUN: %fastpow-opt -passes=fastpow -pass-remarks=fastpow -S %s 2>%t.remarks | FileCheck %s
+; RUN: FileCheck --check-prefix=REMARK %s < %t.remarks
+; A second run leaves the cold call alone: one guard, one call.
+; RUN: %fastpow-opt -passes='fastpow,fastpow' -S %s | FileCheck %s --check-prefix=TWICE
+
+; Clamped from below only (std::max(0.f, d)): only x <= 1 is checked.
+; REMARK: remark: <unknown>:0:0: replaced 'powf' (lowering guarded-inline-integer, exponent 47.3 = 0x2f4ccd in 8.16, max abs error 0.0197; guarded by x <= 1; the original call otherwise; left out: exponent conversion, s == 0 case)
+; CHECK-LABEL: @below_only(
+; CHECK-NOT:   fcmp oge
+; CHECK:       %fastpow.in.domain = fcmp ole float %c, 1.000000e+00
+; CHECK-NEXT:  br i1 %fastpow.in.domain, label %fastpow.fast, label %fastpow.libcall, !prof ![[LIKELY:[0-9]+]]
+; CHECK:       fastpow.fast:
+; CHECK:       mul nuw i64 %{{.*}}, 3099853
+; CHECK:       fastpow.libcall:
+; CHECK-NEXT:  %[[COLD:.*]] = call float @powf(float %c, float 0x4047A66660000000), !fastpow.cold
+; CHECK:       fastpow.join:
+; CHECK-NEXT:  %r = phi float [ %fastpow, %fastpow.fast ], [ %[[COLD]], %fastpow.libcall ]
+; TWICE-LABEL: @below_only(
+; TWICE-COUNT-1: fastpow.in.domain =
+; TWICE-COUNT-1: call float @powf
+; TWICE:       ret float %r
+define float @below_only(float %x) {
+  %pos = fcmp ogt float %x, 0.0
+  %c = select i1 %pos, float %x, float 0.0
+  %r = call float @powf(float %c, float 0x4047A66660000000)
+  ret float %r
+}
+
+; Nothing known: both bounds (the ordered compares also reject NaN).
+; CHECK-LABEL: @unclamped(
+; CHECK:       %[[LO:.*]] = fcmp oge float %x, 0.000000e+00
+; CHECK-NEXT:  %[[HI:.*]] = fcmp ole float %x, 1.000000e+00
+; CHECK-NEXT:  %fastpow.in.domain = and i1 %[[LO]], %[[HI]]
+define float @unclamped(float %x) {
+  %r = call float @llvm.pow.f32(float %x, float 0x4019666660000000)
+  ret float %r
+}
+
+; Bounds proven but NaN not (both compares let NaN through): a NaN check.
+; CHECK-LABEL: @nan_only(
+; CHECK:       %fastpow.in.domain = fcmp ord float %c, %c
+define float @nan_only(float %x) {
+  %neg = fcmp olt float %x, 0.0
+  %lo = select i1 %neg, float 0.0, float %x
+  %big = fcmp ogt float %lo, 1.0
+  %c = select i1 %big, float 1.0, float %lo
+  %r = call float @llvm.pow.f32(float %c, float 0x4019666660000000)
+  ret float %r
+}
+
+; ... unless the call's nnan says NaN cannot reach it.
+; CHECK-LABEL: @nan_only_nnan(
+; CHECK-NOT:   fastpow.in.domain
+; CHECK-NOT:   call
+; CHECK:       ret float
+define float @nan_only_nnan(float %x) {
+  %neg = fcmp olt float %x, 0.0
+  %lo = select i1 %neg, float 0.0, float %x
+  %big = fcmp ogt float %lo, 1.0
+  %c = select i1 %big, float 1.0, float %lo
+  %r = call nnan float @llvm.pow.f32(float %c, float 0x4019666660000000)
+  ret float %r
+}
+
+; A run-time exponent (a material's shininess): range-checked, converted to
+; 8.16 in the fast path; the base is proven, so it is not checked.
+; REMARK: replaced 'powf' (lowering guarded-inline-integer, run-time exponent converted to 8.16, max abs error 0.0197; guarded by 0 <= s < 256; the original call otherwise)
+; CHECK-LABEL: @runtime_exponent(
+; CHECK-NOT:   fcmp {{.*}} %c
+; CHECK:       %[[SLO:.*]] = fcmp oge float %s, 0.000000e+00
+; CHECK-NEXT:  %[[SHI:.*]] = fcmp olt float %s, 2.560000e+02
+; CHECK-NEXT:  %fastpow.in.domain = and i1 %[[SLO]], %[[SHI]]
+; CHECK:       fastpow.fast:
+; CHECK:       bitcast float %s to i32
+; CHECK:       %fastpow.s16 = select
+; CHECK:       mul nuw i64 %{{.*}}, %{{.*}}
+; The exponent may be 0 at run time: pow(x, 0) = 1 is kept.
+; CHECK:       icmp eq i32 %fastpow.s16, 0
+; CHECK:       fastpow.libcall:
+; CHECK-NEXT:  call float @powf(float %c, float %s), !fastpow.cold
+%struct.material = type { float, float }
+define float @runtime_exponent(float %x, ptr %m) {
+  %lo = call float @llvm.minnum.f32(float %x, float 1.0)
+  %c = call float @llvm.maxnum.f32(float %lo, float 0.0)
+  %sp = getelementptr inbounds %struct.material, ptr %m, i64 0, i32 1
+  %s = load float, ptr %sp
+  %r = call float @powf(float %c, float %s)
+  ret float %r
+}
+
+; Vector calls check every lane.
+; CHECK-LABEL: @vector(
+; CHECK:       %[[V:.*]] = and <4 x i1>
+; CHECK-NEXT:  %fastpow.in.domain = call i1 @llvm.vector.reduce.and.v4i1(<4 x i1> %[[V]])
+; CHECK:       call <4 x float> @llvm.pow.v4f32(<4 x float> %x, {{.*}}), !fastpow.cold
+define <4 x float> @vector(<4 x float> %x) {
+  %r = call <4 x float> @llvm.pow.v4f32(<4 x float> %x, <4 x float> splat (float 1.050000e+01))
+  ret <4 x float> %r
+}
+
+; In a loop the remark says what to write instead.
+; REMARK: replaced 'powf' (lowering guarded-inline-integer, exponent 6.35 = 0x06599a in 8.16, max abs error 0.0197; guarded by x <= 1; the original call otherwise; left out: exponent conversion, s == 0 case). In a loop the guard's cold call keeps the loop vectorizer away: clamp the base with fminf(x, 1.0f) (and make the exponent a constant), or use -fast-specular-policy=total
+define void @loop(ptr %out, ptr %in, i64 %n) {
+entry:
+  br label %body
+body:
+  %i = phi i64 [ 0, %entry ], [ %next, %body ]
+  %p = getelementptr float, ptr %in, i64 %i
+  %x = load float, ptr %p
+  %c = call float @llvm.maxnum.f32(float %x, float 0.0)
+  %r = call float @powf(float %c, float 0x4019666660000000)
+  %q = getelementptr float, ptr %out, i64 %i
+  store float %r, ptr %q
+  %next = add i64 %i, 1
+  %done = icmp eq i64 %next, %n
+  br i1 %done, label %exit, label %body
+exit:
+  ret void
+}
+
+; CHECK: ![[LIKELY]] = !{!"branch_weights", i32 1048576, i32 1}
+declare float @powf(float, float)
