@@ -168,7 +168,8 @@ void lowerPow(const PowCall &P, const Plan &Pl) {
 
   if (!Pl.guarded()) {
     Value *Result = emitFastPath(B, P, Pl);
-    Result->takeName(CI);
+    if (is_contained(Emitted, Result)) // Not x itself, for x^1.
+      Result->takeName(CI);
     CI->replaceAllUsesWith(Result);
     CI->eraseFromParent();
     return;

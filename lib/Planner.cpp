@@ -87,11 +87,6 @@ Decision planPow(const PowCall &P, const TargetLibraryInfo &TLI,
   Plan Pl;
   Pl.IsDouble = Elt->isDoubleTy();
   FastMathFlags FMF = cast<FPMathOperator>(P.Call)->getFastMathFlags();
-  if (Pl.IsDouble && !Opts.AllowDouble && !FMF.approxFunc())
-    return Decision::leave(
-        "DoubleNotAllowed",
-        "double pow is computed in single precision only with "
-        "-fast-specular-double (fastpow<double>) or afn on the call");
 
   // Exponents that need no approximation at all.
   std::optional<double> S = constantExponent(P.exponent());
@@ -113,6 +108,13 @@ Decision planPow(const PowCall &P, const TargetLibraryInfo &TLI,
       return D;
     }
   }
+
+  // Past this point double calls would be computed in single precision.
+  if (Pl.IsDouble && !Opts.AllowDouble && !FMF.approxFunc())
+    return Decision::leave(
+        "DoubleNotAllowed",
+        "double pow is computed in single precision only with "
+        "-fast-specular-double (fastpow<double>) or afn on the call");
 
   FPRange Base = computeFPRange(P.base(), SQ.getWithInstruction(P.Call));
   if (FMF.noNaNs()) // A NaN argument would make the call poison.

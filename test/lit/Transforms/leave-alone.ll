@@ -69,7 +69,7 @@ define float @no_builtins_function(float %x) "no-builtins" {
 define double @double_pow(double %x) {
   %lo = call double @llvm.minnum.f64(double %x, double 1.0)
   %c = call double @llvm.maxnum.f64(double %lo, double 0.0)
-  %r = call double @llvm.pow.f64(double %c, double 1.0e+01)
+  %r = call double @llvm.pow.f64(double %c, double 1.05e+01)
   ret double %r
 }
 

@@ -1,0 +1,14 @@
+; Malformed pass parameters are a clear error, not a crash.
+; RUN: not %fastpow-opt -passes='fastpow<policy=bogus>' -disable-output %s 2>&1 | FileCheck %s --check-prefix=POLICY
+; RUN: not %fastpow-opt -passes='fastpow<max-chain=x>' -disable-output %s 2>&1 | FileCheck %s --check-prefix=CHAIN
+; RUN: not %fastpow-opt -passes='fastpow<frobnicate>' -disable-output %s 2>&1 | FileCheck %s --check-prefix=UNKNOWN
+; RUN: %fastpow-opt -passes='fastpow<policy=total;double;max-chain=3;no-missed-remarks>' -disable-output %s
+
+; POLICY:  fastpow: invalid fastpow pass parameter 'bogus': unknown policy (expected policy=guard|total|leave, double, no-double, max-chain=N, opt-in-only, no-missed-remarks)
+; CHAIN:   fastpow: invalid fastpow pass parameter 'x': not a number of multiplies in 0..64
+; UNKNOWN: fastpow: invalid fastpow pass parameter 'frobnicate': unknown parameter
+
+define float @f(float %x) {
+  %r = call float @llvm.pow.f32(float %x, float 1.050000e+01)
+  ret float %r
+}

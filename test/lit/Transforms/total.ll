@@ -1,0 +1,56 @@
+; policy=total: branch-free for every input, with only the special-case
+; handling the base's range leaves open.
+; RUN: %fastpow-opt -passes='fastpow<policy=total>' -pass-remarks=fastpow -S %s 2>%t.remarks | FileCheck %s
+; RUN: FileCheck --check-prefix=REMARK %s < %t.remarks
+
+; Nothing known: reciprocal for |x| > 1, the sign of negative bases (NaN for
+; a non-integer s), NaN inputs. No branch, no call.
+; REMARK: replaced 'powf' (lowering total-branch-free, exponent 6.35, max abs error 0.0197)
+; CHECK-LABEL: @anything(
+; CHECK-NOT:   br
+; CHECK-NOT:   call float @powf
+; CHECK:       fdiv float 1.000000e+00
+; CHECK:       mul nuw i64 %{{.*}}, 416154
+; CHECK:       fdiv float 1.000000e+00
+; CHECK:       select i1 %{{.*}}, i32 2143289344
+; CHECK:       ret float
+define float @anything(float %x) {
+  %r = call float @powf(float %x, float 0x4019666660000000)
+  ret float %r
+}
+
+; Clamped from below (and so not NaN): no sign or NaN handling.
+; REMARK: replaced 'powf' (lowering total-branch-free, exponent 6.35, max abs error 0.0197; left out: negative-base handling, NaN-base check)
+; CHECK-LABEL: @below_only(
+; CHECK-NOT:   2143289344
+; CHECK-NOT:   -2147483648
+; CHECK:       ret float
+define float @below_only(float %x) {
+  %c = call float @llvm.maxnum.f32(float %x, float 0.0)
+  %r = call float @powf(float %c, float 0x4019666660000000)
+  ret float %r
+}
+
+; Proven in [0, 1]: the plain datapath, total or not.
+; CHECK-LABEL: @proven(
+; CHECK-NOT:   fdiv
+; CHECK:       mul nuw i64 %{{.*}}, 416154
+define float @proven(float %x) {
+  %lo = call float @llvm.minnum.f32(float %x, float 1.0)
+  %c = call float @llvm.maxnum.f32(float %lo, float 0.0)
+  %r = call float @powf(float %c, float 0x4019666660000000)
+  ret float %r
+}
+
+; A run-time exponent: classified (integer, odd, infinite, NaN) in the code.
+; CHECK-LABEL: @runtime(
+; CHECK-NOT:   br
+; CHECK:       %fastpow.s = bitcast float %s to i32
+; CHECK:       mul nuw i64 %{{.*}}, %{{.*}}
+; CHECK:       ret float
+define float @runtime(float %x, float %s) {
+  %r = call float @powf(float %x, float %s)
+  ret float %r
+}
+
+declare float @powf(float, float)
