@@ -47,6 +47,7 @@ float fast_material(const material *, float);
 double fast_dbl(double);
 float fast_powi100(float);
 float fast_std_pow(float);
+float fast_std_material(const material *, float);
 float fast_total_any(float);
 float fast_total_runtime(float, float);
 }
@@ -197,6 +198,21 @@ void checkIssueThreeKernels(const std::vector<float> &In) {
                    [&](float D) {
                      float C = fast_clamp(D);
                      return S >= 0 && S < 256 ? fastpowf(C, S) : ::powf(C, S);
+                   });
+  }
+  // The issue's case: std::pow(std::max(0.f, d), m->shininess).
+  for (float S : {0.0f, 6.35f, 47.3f, 255.9f, 256.0f, 1000.0f, -2.0f}) {
+    material M{0.5f, S};
+    char Name[32];
+    std::snprintf(Name, sizeof Name, "std_material %g", S);
+    std::vector<float> Some(In.begin(), In.begin() + 1000000);
+    Some.insert(Some.end(), In.end() - 200000, In.end());
+    expectSameBits("guarded: base and exponent", Name, Some,
+                   [&](float D) { return fast_std_material(&M, D); },
+                   [&](float D) {
+                     float C = D > 0.f ? D : 0.f;
+                     bool Fast = C <= 1.f && S >= 0 && S < 256;
+                     return Fast ? fastpowf(C, S) : ::powf(C, S);
                    });
   }
   // pow(0, 0) = 1 through the run-time path too.

@@ -1,0 +1,28 @@
+// C++ as shading code writes it: std::pow reaches IR through libstdc++'s
+// inline wrapper and is seen after inlining; -ffast-math's flags are kept.
+// RUN: %clang-fastpow -x c++ -O2 -mllvm -fast-specular -Rpass=fastpow -Rpass-missed=fastpow -S -o /dev/null %s 2>&1 | FileCheck %s
+// RUN: %clang-fastpow -x c++ -O2 -ffast-math -mllvm -fast-specular -Rpass=fastpow -S -o /dev/null %s 2>&1 | FileCheck %s --check-prefix=FASTMATH
+
+#include <algorithm>
+#include <cmath>
+
+struct Material {
+  float Kd, Shininess;
+};
+
+// The remark points into the wrapper (the call's own, inlined location).
+// CHECK: cmath:{{[0-9]+}}:{{[0-9]+}}: remark: replaced 'powf' (lowering guarded-inline-integer, exponent 47.3 = 0x2f4ccd in 8.16, max abs error 0.0197; guarded by x <= 1; the original call otherwise
+float specular(float d) {
+  return std::pow(std::max(0.f, d), 47.3f);
+}
+
+// CHECK: cmath:{{[0-9]+}}:{{[0-9]+}}: remark: replaced 'powf' (lowering guarded-inline-integer, run-time exponent converted to 8.16, max abs error 0.0197; guarded by x <= 1, 0 <= s < 256; the original call otherwise)
+float material(const Material &M, float d) {
+  return std::pow(std::max(0.f, d), M.Shininess);
+}
+
+// Under -ffast-math (nnan, no errno) the clamp alone suffices for NaN.
+// FASTMATH: remark: replaced 'llvm.pow.f32' (lowering guarded-inline-integer, exponent 47.3
+float specular_fast(float d) {
+  return std::pow(std::max(0.f, d), 47.3f);
+}
