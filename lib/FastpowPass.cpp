@@ -128,14 +128,11 @@ PreservedAnalyses FastpowPass::run(Function &F, FunctionAnalysisManager &FAM) {
   auto &LI = FAM.getResult<LoopAnalysis>(F);
   SimplifyQuery SQ(F.getDataLayout(), &TLI, &DT, &AC);
 
-  // Plan every call before changing the IR, so that guards (which split
-  // blocks) do not invalidate the analyses the other plans read.
-  SmallVector<std::pair<PowCall, Decision>, 8> Decisions;
-  for (const PowCall &P : Calls)
-    Decisions.emplace_back(P, planPow(P, TLI, SQ, Opts));
-
-  bool Changed = false, ChangedCFG = false;
-  for (auto &[P, D] : Decisions) {
+  // Plan and report every call before changing the IR: guards split blocks,
+  // which would leave the analyses the planner and the remarks read stale.
+  SmallVector<std::pair<PowCall, Plan>, 8> Lowerings;
+  for (const PowCall &P : Calls) {
+    Decision D = planPow(P, TLI, SQ, Opts);
     if (D.MissedName) {
       if (Opts.ReportMissed)
         ORE.emit([&] {
@@ -146,10 +143,15 @@ PreservedAnalyses FastpowPass::run(Function &F, FunctionAnalysisManager &FAM) {
       continue;
     }
     reportTransformed(ORE, P, D.P, LI);
-    ChangedCFG |= D.P.guarded();
-    lowerPow(P, D.P);
-    Changed = true;
+    Lowerings.emplace_back(P, D.P);
   }
+
+  bool ChangedCFG = false;
+  for (auto &[P, Pl] : Lowerings) {
+    ChangedCFG |= Pl.guarded();
+    lowerPow(P, Pl);
+  }
+  bool Changed = !Lowerings.empty();
   if (!Changed)
     return PreservedAnalyses::all();
   if (ChangedCFG)

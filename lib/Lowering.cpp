@@ -46,8 +46,14 @@ Type *withShapeOf(Type *Scalar, Type *Like) {
 /// The exponent's register value at run time: 8.16 from a float or double
 /// s (converted through float, like the runtime), or n << 16 for powi.
 Value *runtimeFixed(IRBuilderBase &B, IRBuilderOps &O, Value *S, Type *WordTy) {
-  if (S->getType()->isIntOrIntVectorTy())
-    return B.CreateShl(B.CreateZExtOrTrunc(S, WordTy), 16, "fastpow.s16");
+  if (S->getType()->isIntOrIntVectorTy()) {
+    // powi's exponent is a scalar even for a vector base.
+    Type *Lane = WordTy->getScalarType();
+    Value *N = B.CreateZExtOrTrunc(S, withShapeOf(Lane, S->getType()));
+    if (auto *VT = dyn_cast<VectorType>(WordTy); VT && !N->getType()->isVectorTy())
+      N = B.CreateVectorSplat(VT->getElementCount(), N);
+    return B.CreateShl(N, 16, "fastpow.s16");
+  }
   Type *FloatTy = withShapeOf(B.getFloatTy(), S->getType());
   Value *Single = B.CreateFPTrunc(S, FloatTy); // No-op for float.
   Value *Bits = B.CreateBitCast(Single, WordTy);

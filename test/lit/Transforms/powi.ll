@@ -24,3 +24,15 @@ define float @runtime(float %x, i32 %n) {
   %r = call float @llvm.powi.f32.i32(float %c, i32 %n)
   ret float %r
 }
+
+; A vector base with powi's scalar exponent: the exponent is splatted.
+; CHECK-LABEL: @vector_runtime(
+; CHECK:       %fastpow.in.domain = icmp ult i32 %n, 256
+; CHECK:       fastpow.fast:
+; CHECK:       %fastpow.s16 = shl <4 x i32> %{{.*}}, {{splat \(i32 16\)|<i32 16, i32 16, i32 16, i32 16>}}
+define <4 x float> @vector_runtime(<4 x float> %x, i32 %n) {
+  %lo = call <4 x float> @llvm.minnum.v4f32(<4 x float> %x, <4 x float> splat (float 1.0))
+  %c = call <4 x float> @llvm.maxnum.v4f32(<4 x float> %lo, <4 x float> zeroinitializer)
+  %r = call <4 x float> @llvm.powi.v4f32.i32(<4 x float> %c, i32 %n)
+  ret <4 x float> %r
+}
