@@ -18,6 +18,8 @@ void fast_shade10(float *, const float *, const float *, const float *, int);
 void libm_shade10(float *, const float *, const float *, const float *, int);
 void fast_shade60(float *, const float *, const float *, const float *, int);
 void libm_shade60(float *, const float *, const float *, const float *, int);
+void fast_shade10_5(float *, const float *, const float *, const float *, int);
+void libm_shade10_5(float *, const float *, const float *, const float *, int);
 }
 
 namespace {
@@ -65,14 +67,17 @@ double medianSeconds(ShadeFn Fn, const Scene &S, std::vector<float> &Out) {
 int main() {
   const Scene S = sphere(1024);
   std::printf("Fastpow demo: Phong-shaded sphere, %d shaded pixels\n", S.Pixels);
-  std::printf("%-6s %-16s %-16s %-10s %-10s\n", "S", "max |spec err|",
-              "max 8-bit diff", "PSNR dB", "speed-up");
+  std::printf("%-6s %-15s %-15s %-15s %-9s %s\n", "S", "lowering",
+              "max |spec err|", "max 8-bit diff", "PSNR dB", "speed-up");
   struct Variant {
     float Shininess;
+    const char *Lowering;
     ShadeFn Fast, Libm;
   };
-  for (const Variant &V : {Variant{10.f, fast_shade10, libm_shade10},
-                           Variant{60.f, fast_shade60, libm_shade60}}) {
+  for (const Variant &V :
+       {Variant{10.f, "multiply chain", fast_shade10, libm_shade10},
+        Variant{10.5f, "Fastpow", fast_shade10_5, libm_shade10_5},
+        Variant{60.f, "Fastpow", fast_shade60, libm_shade60}}) {
     float Shininess = V.Shininess;
     std::vector<float> Fast(S.Pixels), Libm(S.Pixels);
     double TFast = medianSeconds(V.Fast, S, Fast);
@@ -88,8 +93,8 @@ int main() {
     }
     double Mse = SqErr / S.Pixels;
     double Psnr = Mse == 0 ? INFINITY : 10 * std::log10(255.0 * 255.0 / Mse);
-    std::printf("%-6g %-16.6f %-16d %-10.2f %.2fx\n", Shininess, MaxErr, MaxDiff,
-                Psnr, TLibm / TFast);
+    std::printf("%-6g %-15s %-15.6f %-15d %-9.2f %.2fx\n", Shininess, V.Lowering,
+                MaxErr, MaxDiff, Psnr, TLibm / TFast);
   }
   std::printf("(paper: max error 0.019217, PSNR above 40 dB; speed-up is libm "
               "time / fast time, median of 31 runs in this process)\n");
