@@ -1,9 +1,10 @@
 //===- tools/bench/Bench.cpp - powf loop with and without -fast-specular ---===//
 //
-// Times out[i] = powf(clamp01(in[i]), 6.35f) over 4096 inputs, compiled by
-// clang with and without -fast-specular, at -O3 and -O3 -march=native, and
-// prints each fast variant's speed-up over the libm build of the same flags,
-// measured in this run.
+// Times out[i] = powf(clamp01(in[i]), 6.35f) and the unclamped powf(in[i],
+// 6.35f) over 4096 inputs in [-0.2, 1.2], compiled by clang with and without
+// -fast-specular (guard and total policies), at -O3 and -O3 -march=native,
+// and prints each fast variant's speed-up over the libm build of the same
+// flags, measured in this run.
 //
 //===----------------------------------------------------------------------===//
 
@@ -18,10 +19,15 @@
 #include <vector>
 
 extern "C" {
-void libm_o3_specular(float *, const float *, int);
-void fast_o3_specular(float *, const float *, int);
-void libm_native_specular(float *, const float *, int);
-void fast_native_specular(float *, const float *, int);
+#define VARIANT(v)                                                             \
+  void v##_specular(float *, const float *, int);                             \
+  void v##_unclamped(float *, const float *, int);
+VARIANT(libm_o3)
+VARIANT(fast_o3)
+VARIANT(total_o3)
+VARIANT(libm_native)
+VARIANT(fast_native)
+VARIANT(total_native)
 }
 
 namespace {
@@ -73,8 +79,12 @@ public:
   void Finalize() override {
     ConsoleReporter::Finalize();
     std::printf("\nspeed-up of -fast-specular (libm time / fast time, same run):\n");
-    ratio("-O3", "libm/O3", "fast/O3");
-    ratio("-O3 -march=native", "libm/O3-native", "fast/O3-native");
+    ratio("clamped, -O3", "libm/O3", "fast/O3");
+    ratio("clamped, -O3 -march=native", "libm/O3-native", "fast/O3-native");
+    ratio("unclamped, guard, -O3", "libm/O3/unclamped", "fast/O3/unclamped");
+    ratio("unclamped, total, -O3", "libm/O3/unclamped", "total/O3/unclamped");
+    ratio("unclamped, total, -O3 -march=native", "libm/O3-native/unclamped",
+          "total/O3-native/unclamped");
     ratio("runtime reference (scalar call) vs -O3 libm", "libm/O3", "runtime/fastpow_fixed");
   }
 
@@ -93,6 +103,11 @@ BENCHMARK_CAPTURE(runLoop, fast/O3, fast_o3_specular)->Name("fast/O3");
 BENCHMARK_CAPTURE(runLoop, libm/O3-native, libm_native_specular)->Name("libm/O3-native");
 BENCHMARK_CAPTURE(runLoop, fast/O3-native, fast_native_specular)->Name("fast/O3-native");
 BENCHMARK_CAPTURE(runLoop, runtime, runtimeReference)->Name("runtime/fastpow_fixed");
+BENCHMARK_CAPTURE(runLoop, u1, libm_o3_unclamped)->Name("libm/O3/unclamped");
+BENCHMARK_CAPTURE(runLoop, u2, fast_o3_unclamped)->Name("fast/O3/unclamped");
+BENCHMARK_CAPTURE(runLoop, u3, total_o3_unclamped)->Name("total/O3/unclamped");
+BENCHMARK_CAPTURE(runLoop, u4, libm_native_unclamped)->Name("libm/O3-native/unclamped");
+BENCHMARK_CAPTURE(runLoop, u5, total_native_unclamped)->Name("total/O3-native/unclamped");
 
 int main(int argc, char **argv) {
   benchmark::Initialize(&argc, argv);
