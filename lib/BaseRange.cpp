@@ -3,6 +3,7 @@
 #include "BaseRange.h"
 #include "Compat.h"
 
+#include "llvm/ADT/DenseMap.h"
 #include "llvm/Analysis/AssumptionCache.h"
 #include "llvm/IR/Constants.h"
 #include "llvm/IR/InstrTypes.h"
@@ -11,17 +12,14 @@
 #include "llvm/IR/PatternMatch.h"
 
 #include <algorithm>
-#include <iterator>
 #include <cmath>
+#include <iterator>
+#include <limits>
 
 using namespace llvm;
 using namespace llvm::PatternMatch;
 
 namespace fastpow {
-
-// Deep enough for clamp-of-clamp through a phi and a vector lane, shallow
-// enough to stay linear on any IR.
-static constexpr unsigned MaxDepth = 8;
 
 FPRange FPRange::exactly(double V) {
   FPRange R;
@@ -30,6 +28,15 @@ FPRange FPRange::exactly(double V) {
   R.Lo = R.Hi = V;
   R.MayBeNaN = false;
   R.KnownNotSubnormal = V == 0.0 || std::fabs(V) >= 0x1p-126;
+  return R;
+}
+
+FPRange FPRange::empty() {
+  FPRange R;
+  R.Lo = std::numeric_limits<double>::infinity();
+  R.Hi = -std::numeric_limits<double>::infinity();
+  R.MayBeNaN = false;
+  R.KnownNotSubnormal = true;
   return R;
 }
 
@@ -131,8 +138,6 @@ static FPRange armConstraint(const Value *Cond, const Value *Arm, bool Taken) {
   return rangeWhenTrue(P, Bound);
 }
 
-static FPRange rangeOf(const Value *V, const SimplifyQuery &SQ, unsigned Depth);
-
 /// A + B. inf + -inf is the only new NaN.
 static FPRange arithmetic(const FPRange &A, const FPRange &B) {
   FPRange R;
@@ -177,8 +182,58 @@ static FPRange rangeFromAssumes(const Value *V, const SimplifyQuery &SQ) {
   return R;
 }
 
-static FPRange rangeOfIntrinsic(const IntrinsicInst *II,
-                                const SimplifyQuery &SQ, unsigned Depth) {
+/// Rounds \p R's bounds outward to \p Ty's format: the bounds are computed in
+/// double, and a float operation may overflow to infinity, round up to 1.0,
+/// or underflow (or flush) to zero where the double bound does not.
+static FPRange roundTo(FPRange R, Type *Ty) {
+  const fltSemantics &Sem = Ty->getScalarType()->getFltSemantics();
+  bool IsDouble = &Sem == &APFloat::IEEEdouble();
+  auto Round = [&](double V, bool Up) {
+    if (std::isinf(V) || std::isnan(V))
+      return V;
+    if (IsDouble) // Already rounded once, to nearest: step outward.
+      return std::nextafter(V, Up ? INFINITY : -INFINITY);
+    APFloat F(V);
+    bool LosesInfo;
+    F.convert(Sem, Up ? APFloat::rmTowardPositive : APFloat::rmTowardNegative,
+              &LosesInfo);
+    return toDouble(F);
+  };
+  R.Lo = Round(R.Lo, /*Up=*/false);
+  R.Hi = Round(R.Hi, /*Up=*/true);
+  double MinNormal = toDouble(APFloat::getSmallestNormalized(Sem));
+  if (R.Lo > 0 && R.Lo < MinNormal) // May underflow or flush to zero.
+    R.Lo = 0;
+  if (R.Hi < 0 && R.Hi > -MinNormal)
+    R.Hi = 0;
+  R.KnownNotSubnormal = false;
+  return R;
+}
+
+namespace {
+
+/// The recursive walk, memoized per (value, context) and bounded in work, so
+/// that it stays linear on any IR (nested phis with many entries included).
+class RangeWalk {
+public:
+  FPRange rangeOf(const Value *V, const SimplifyQuery &SQ, unsigned Depth);
+
+private:
+  FPRange rangeOfIntrinsic(const IntrinsicInst *II, const SimplifyQuery &SQ,
+                           unsigned Depth);
+  FPRange rangeOfInstruction(const Instruction *I, const SimplifyQuery &SQ,
+                             unsigned Depth);
+
+  // Deep enough for clamp-of-clamp through a phi and a vector lane.
+  static constexpr unsigned MaxDepth = 8;
+  unsigned Budget = 256; // Values analysed before the rest count as unknown.
+  DenseMap<std::pair<const Value *, const Instruction *>, FPRange> Cache;
+};
+
+} // namespace
+
+FPRange RangeWalk::rangeOfIntrinsic(const IntrinsicInst *II,
+                                    const SimplifyQuery &SQ, unsigned Depth) {
   Intrinsic::ID ID = II->getIntrinsicID();
   auto Arg = [&](unsigned I) { return rangeOf(II->getArgOperand(I), SQ, Depth + 1); };
   if (compat::isMaxNumLike(ID) || compat::isMinNumLike(ID) ||
@@ -215,8 +270,8 @@ static FPRange rangeOfIntrinsic(const IntrinsicInst *II,
   return FPRange();
 }
 
-static FPRange rangeOfInstruction(const Instruction *I, const SimplifyQuery &SQ,
-                                  unsigned Depth) {
+FPRange RangeWalk::rangeOfInstruction(const Instruction *I,
+                                      const SimplifyQuery &SQ, unsigned Depth) {
   if (auto *II = dyn_cast<IntrinsicInst>(I))
     return rangeOfIntrinsic(II, SQ, Depth);
   if (auto *Sel = dyn_cast<SelectInst>(I)) {
@@ -228,56 +283,65 @@ static FPRange rangeOfInstruction(const Instruction *I, const SimplifyQuery &SQ,
     return T.unionWith(F);
   }
   if (auto *Phi = dyn_cast<PHINode>(I)) {
-    if (Phi->getNumIncomingValues() == 0)
-      return FPRange();
-    FPRange R = rangeOf(Phi->getIncomingValue(0), SQ, Depth + 1);
-    for (unsigned K = 1, E = Phi->getNumIncomingValues(); K != E; ++K)
-      R = R.unionWith(rangeOf(Phi->getIncomingValue(K), SQ, Depth + 1));
+    // Each incoming value is what held at the end of its predecessor, not at
+    // the query's context (a back edge brings the previous iteration's).
+    FPRange R = FPRange::empty();
+    for (unsigned K = 0, E = Phi->getNumIncomingValues(); K != E; ++K) {
+      const Instruction *End = Phi->getIncomingBlock(K)->getTerminator();
+      R = R.unionWith(rangeOf(Phi->getIncomingValue(K),
+                              SQ.getWithInstruction(End), Depth + 1));
+    }
     return R;
   }
   auto Op = [&](unsigned K) { return rangeOf(I->getOperand(K), SQ, Depth + 1); };
+  Type *Ty = I->getType();
   switch (I->getOpcode()) {
   case Instruction::FNeg: {
     FPRange A = Op(0);
     return FPRange{-A.Hi, -A.Lo, A.MayBeNaN, A.KnownNotSubnormal};
   }
   case Instruction::FSub: {
-    // Bounds are exact reals rounded twice (double, then the value's type);
-    // both roundings are monotonic and keep 0 and 1, which is all the
-    // questions asked of them need.
     FPRange A = Op(0), B = Op(1);
-    return arithmetic(A, FPRange{-B.Hi, -B.Lo, B.MayBeNaN, false});
+    return roundTo(arithmetic(A, FPRange{-B.Hi, -B.Lo, B.MayBeNaN, false}), Ty);
   }
   case Instruction::FAdd:
-    return arithmetic(Op(0), Op(1));
+    return roundTo(arithmetic(Op(0), Op(1)), Ty);
   case Instruction::FMul:
-    return product(Op(0), Op(1));
-  case Instruction::FPExt:
-  case Instruction::FPTrunc: // Rounding is monotonic; 0 and 1 are exact.
-  case Instruction::ExtractElement:
-    return rangeOf(I->getOperand(0), SQ, Depth + 1);
-  case Instruction::InsertElement:
-    return rangeOf(I->getOperand(0), SQ, Depth + 1)
-        .unionWith(rangeOf(I->getOperand(1), SQ, Depth + 1));
-  case Instruction::ShuffleVector: {
-    // Lanes come from either source; an undefined lane is poison anyway.
-    FPRange R = rangeOf(I->getOperand(0), SQ, Depth + 1);
-    if (!isa<PoisonValue>(I->getOperand(1)) && !isa<UndefValue>(I->getOperand(1)))
-      R = R.unionWith(rangeOf(I->getOperand(1), SQ, Depth + 1));
+    return roundTo(product(Op(0), Op(1)), Ty);
+  case Instruction::FPTrunc:
+    return roundTo(Op(0), Ty);
+  case Instruction::FPExt: { // Exact; no narrower value is subnormal wider.
+    FPRange R = Op(0);
+    R.KnownNotSubnormal = true;
     return R;
   }
+  case Instruction::ExtractElement:
+    return Op(0);
+  case Instruction::InsertElement:
+    return Op(0).unionWith(Op(1));
+  case Instruction::ShuffleVector:
+    // Lanes come from either source (poison ones add nothing).
+    return Op(0).unionWith(Op(1));
   default:
     return FPRange();
   }
 }
 
-static FPRange rangeOf(const Value *V, const SimplifyQuery &SQ, unsigned Depth) {
+FPRange RangeWalk::rangeOf(const Value *V, const SimplifyQuery &SQ,
+                           unsigned Depth) {
+  if (isa<PoisonValue>(V))
+    return FPRange::empty();
   if (auto *C = dyn_cast<Constant>(V))
     return rangeOfConstant(C);
+  auto Key = std::make_pair(V, SQ.CxtI);
+  if (auto It = Cache.find(Key); It != Cache.end())
+    return It->second;
   FPRange R;
-  if (Depth < MaxDepth)
-    if (auto *I = dyn_cast<Instruction>(V))
+  if (Depth < MaxDepth && Budget > 0)
+    if (auto *I = dyn_cast<Instruction>(V)) {
+      --Budget;
       R = rangeOfInstruction(I, SQ, Depth);
+    }
   R = R.intersectWith(rangeFromAssumes(V, SQ));
   // ValueTracking adds what it knows of NaN and sign (nofpclass, assumes,
   // known-bits of the producing operations).
@@ -289,11 +353,14 @@ static FPRange rangeOf(const Value *V, const SimplifyQuery &SQ, unsigned Depth) 
   if (Known.isKnownNever(fcPosInf | fcPosNormal | fcPosSubnormal))
     VT.Hi = 0.0;
   VT.KnownNotSubnormal = Known.isKnownNever(fcSubnormal);
-  return R.intersectWith(VT);
+  R = R.intersectWith(VT);
+  Cache[Key] = R;
+  return R;
 }
 
 FPRange computeFPRange(const Value *V, const SimplifyQuery &SQ) {
-  return rangeOf(V, SQ, 0);
+  RangeWalk Walk;
+  return Walk.rangeOf(V, SQ, 0);
 }
 
 } // namespace fastpow

@@ -27,6 +27,8 @@ struct FPRange {
   bool KnownNotSubnormal = false;
 
   static FPRange exactly(double V);
+  /// No value at all (a poison lane): the identity of unionWith.
+  static FPRange empty();
   bool knownNonNegative() const { return !MayBeNaN && Lo >= 0.0; }
   bool knownAtMostOne() const { return !MayBeNaN && Hi <= 1.0; }
   bool inUnitInterval() const { return knownNonNegative() && knownAtMostOne(); }

@@ -56,7 +56,8 @@ StringRef loweringName(const Plan &Pl) {
 
 std::string exponentText(const Plan &Pl) {
   if (!Pl.ExponentIsConstant)
-    return "run-time exponent converted to 8.16";
+    return Pl.C == &WideCore ? "run-time exponent converted to 16.16"
+                             : "run-time exponent converted to 8.16";
   std::string Text = "exponent " + str(format("%g", Pl.Exponent));
   if (Pl.How == Strategy::Datapath)
     Text += " = " + str(format_hex(Pl.Fixed, Pl.C == &WideCore ? 10 : 8)) +

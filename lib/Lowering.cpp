@@ -55,9 +55,17 @@ Value *runtimeFixed(IRBuilderBase &B, IRBuilderOps &O, Value *S, Type *WordTy) {
     return B.CreateShl(N, 16, "fastpow.s16");
   }
   Type *FloatTy = withShapeOf(B.getFloatTy(), S->getType());
-  Value *Single = B.CreateFPTrunc(S, FloatTy); // No-op for float.
-  Value *Bits = B.CreateBitCast(Single, WordTy);
-  return O.name(exponentToFixed(O, Bits, PaperCore.FixedMax), "fastpow.s16");
+  if (S->getType()->getScalarType()->isFloatTy()) {
+    Value *Bits = B.CreateBitCast(S, WordTy);
+    return O.name(exponentToFixed(O, Bits, PaperCore.FixedMax), "fastpow.s16");
+  }
+  // A double exponent goes through float, as in the runtime.
+  Value *Bits = B.CreateBitCast(B.CreateFPTrunc(S, FloatTy), WordTy);
+  Type *Int64Ty = withShapeOf(B.getInt64Ty(), S->getType());
+  Value *Wide = B.CreateBitCast(S, Int64Ty);
+  Value *Hi = B.CreateTrunc(B.CreateLShr(Wide, 32), WordTy);
+  Value *Lo = B.CreateTrunc(Wide, WordTy);
+  return O.name(doubleExponentToFixed(O, Bits, Hi, Lo), "fastpow.s16");
 }
 
 Value *emitDatapath(IRBuilderBase &B, const PowCall &P, const Plan &Pl) {
@@ -117,31 +125,41 @@ Value *emitFastPath(IRBuilderBase &B, const PowCall &P, const Plan &Pl) {
   llvm_unreachable("unknown strategy");
 }
 
+/// Reduces a per-lane check to one bit (every lane must pass).
+Value *allLanes(IRBuilderBase &B, Value *Check) {
+  return Check->getType()->isVectorTy() ? B.CreateAndReduce(Check) : Check;
+}
+
 /// True where the fast path's domain holds: each check the facts did not
-/// settle, and-ed (over all lanes for a vector call).
+/// settle, over every lane of a vector call.
 Value *emitGuardCondition(IRBuilderBase &B, const PowCall &P, const Plan &Pl) {
   Value *X = P.base();
   SmallVector<Value *, 4> Checks;
-  if (Pl.GuardLow) // Ordered: false for NaN.
-    Checks.push_back(B.CreateFCmpOGE(X, ConstantFP::get(X->getType(), 0.0)));
-  if (Pl.GuardHigh)
+  if (Pl.GuardLow) { // Sign bit clear: +0 and up (and NaNs, see GuardNaN).
+    Type *IntTy = X->getType()->getScalarType()->isDoubleTy() ? B.getInt64Ty()
+                                                                : B.getInt32Ty();
+    Value *Bits = B.CreateBitCast(X, withShapeOf(IntTy, X->getType()));
+    Checks.push_back(B.CreateICmpSGT(Bits, Constant::getAllOnesValue(Bits->getType())));
+  }
+  if (Pl.GuardHigh) // Ordered: false for NaN.
     Checks.push_back(B.CreateFCmpOLE(X, ConstantFP::get(X->getType(), 1.0)));
   if (Pl.GuardNaN)
     Checks.push_back(B.CreateFCmpORD(X, X));
   if (Pl.GuardExponent) {
     Value *S = P.exponent();
     if (S->getType()->isIntOrIntVectorTy()) {
+      // Signed n in [0, 256); narrow types are widened first so 256 fits.
+      if (S->getType()->getScalarSizeInBits() < 32)
+        S = B.CreateSExt(S, withShapeOf(B.getInt32Ty(), S->getType()));
       Checks.push_back(B.CreateICmpULT(S, ConstantInt::get(S->getType(), 256)));
     } else {
       Checks.push_back(B.CreateFCmpOGE(S, ConstantFP::get(S->getType(), 0.0)));
       Checks.push_back(B.CreateFCmpOLT(S, ConstantFP::get(S->getType(), 256.0)));
     }
   }
-  Value *Cond = Checks.front();
+  Value *Cond = allLanes(B, Checks.front());
   for (Value *C : ArrayRef<Value *>(Checks).drop_front())
-    Cond = B.CreateAnd(Cond, C);
-  if (Cond->getType()->isVectorTy())
-    Cond = B.CreateAndReduce(Cond);
+    Cond = B.CreateAnd(Cond, allLanes(B, C));
   Cond->setName("fastpow.in.domain");
   return Cond;
 }

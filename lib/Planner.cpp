@@ -21,8 +21,11 @@ namespace {
 /// The exponent's value when it is a constant (or a splat), as a double.
 std::optional<double> constantExponent(const Value *S) {
   const APInt *I;
-  if (match(S, m_APInt(I)))
+  if (match(S, m_APInt(I))) { // powi: too wide means out of every range.
+    if (I->getSignificantBits() > 64)
+      return I->isNegative() ? -HUGE_VAL : HUGE_VAL;
     return double(I->getSExtValue());
+  }
   const APFloat *F;
   if (match(S, m_APFloat(F))) {
     APFloat D = *F;
@@ -45,17 +48,22 @@ std::string baseGaps(const FPRange &Base) {
          join(Gaps, ", ") + ")";
 }
 
-/// The branch-free form: only what the base's range leaves open.
+/// The branch-free form: only what the base's range leaves open. The total
+/// form works on |x|, so the facts come from the magnitude's range; a range
+/// that reaches 0 may hold -0, which has the sign of a negative base.
 Decision planTotal(Plan Pl, const FPRange &Base) {
   Pl.How = Strategy::Total;
   Pl.C = &WideCore;
+  double MagLo = Base.Lo >= 0 ? Base.Lo : (Base.Hi < 0 ? -Base.Hi : 0.0);
+  double MagHi = std::max(-Base.Lo, Base.Hi);
   SiteFacts &F = Pl.Facts;
-  F.BaseMayBeNegative = Base.Lo < 0.0;
-  F.BaseMayBeAboveOne = Base.Hi > 1.0;
+  F.BaseMayBeNegative = Base.Lo <= 0.0;
+  F.BaseMayBeAboveOne = MagHi > 1.0;
   F.BaseMayBeNaN = Base.MayBeNaN;
-  F.BaseMayBeSubnormal = Base.mayBeSubnormal() || F.BaseMayBeAboveOne;
-  F.BaseMayBeZero = Base.mayBeZero();
-  F.BaseMayBeOne = Base.mayBeOne();
+  F.BaseMayBeSubnormal = F.BaseMayBeAboveOne ||
+                         (!Base.KnownNotSubnormal && MagLo < 0x1p-126 && MagHi > 0);
+  F.BaseMayBeZero = MagLo <= 0.0;
+  F.BaseMayBeOne = MagLo <= 1.0 && MagHi >= 1.0;
   if (!F.BaseMayBeNegative)
     Pl.LeftOut.push_back("negative-base handling");
   if (!F.BaseMayBeAboveOne)
@@ -153,9 +161,12 @@ Decision planPow(const PowCall &P, const TargetLibraryInfo &TLI,
       return Decision::leave("BaseNotInUnitInterval", baseGaps(Base));
     if (TotalAllowed)
       return planTotal(Pl, Base);
+    // The lower check tests the sign bit (so -0 and, under DAZ, negative
+    // subnormals take the call too); the upper one is an ordered compare,
+    // which also rejects NaN.
     Pl.GuardLow = Base.Lo < 0.0;
     Pl.GuardHigh = Base.Hi > 1.0;
-    Pl.GuardNaN = Base.MayBeNaN && !Pl.GuardLow && !Pl.GuardHigh;
+    Pl.GuardNaN = Base.MayBeNaN && !Pl.GuardHigh;
     // Past the guard the base is in [0, 1] and not NaN.
     Base.Lo = std::max(Base.Lo, 0.0);
     Base.Hi = std::min(Base.Hi, 1.0);

@@ -60,7 +60,12 @@ double fastpow_f64_fixed(double Base, uint32_t SFixed) {
 }
 
 double fastpow_f64(double Base, double S) {
-  return fastpow_f64_fixed(Base, fastpow_exponent_to_fixed(float(S)));
+  uint64_t Bits;
+  std::memcpy(&Bits, &S, sizeof Bits);
+  ScalarOps O;
+  uint32_t Fixed = doubleExponentToFixed(O, bitsOf(float(S)), uint32_t(Bits >> 32),
+                                         uint32_t(Bits));
+  return fastpow_f64_fixed(Base, Fixed);
 }
 
 float fastpowf_total(float X, float S) {

@@ -255,6 +255,20 @@ typename Ops::Word exponentToFixed(Ops &O, typename Ops::Word SBits,
   return O.select(O.ult(Fixed, NonZero), NonZero, Fixed);
 }
 
+/// A double exponent's register value: its float rounding's (given as
+/// \p FloatBits), but at least 1 when the double itself is nonzero, so that
+/// a tiny s below float's range does not read as s = 0.
+template <class Ops>
+typename Ops::Word doubleExponentToFixed(Ops &O, typename Ops::Word FloatBits,
+                                         typename Ops::Word Hi,
+                                         typename Ops::Word Lo) {
+  auto Fixed = exponentToFixed(O, FloatBits, PaperCore.FixedMax);
+  auto HiMag = O.band(Hi, O.lit(k::MagMask));
+  auto IsZero = O.eq(O.bor(HiMag, Lo), O.lit(0));
+  auto AtLeast = O.select(IsZero, O.lit(0), O.lit(1));
+  return O.select(O.ult(Fixed, AtLeast), AtLeast, Fixed);
+}
+
 /// pow for every float x and s (the "total" policy): the IEEE special cases
 /// exactly as C's pow defines them (F.9.4.4), the approximation elsewhere,
 /// through the wide core on min(|x|, 1/|x|) and |s| (saturated at 65536).

@@ -79,6 +79,9 @@ TEST(Double, ErrorIncludingTinyAndSubnormalBases) {
     EXPECT_LE(Worst, fastpow_max_abs_error()) << "s = " << S;
   }
   EXPECT_EQ(fastpow_f64(0.0, 3.5), 0.0);
+  // A nonzero double exponent below float's range is not s = 0.
+  EXPECT_EQ(fastpow_f64(0.0, 1e-300), 0.0);
+  EXPECT_NEAR(fastpow_f64(0.5, 1e-300), 1.0, 1e-4);
   EXPECT_EQ(fastpow_f64(0.0, 0.0), 1.0);
   EXPECT_EQ(fastpow_f64(1.0, 3.5), 1.0);
 }

@@ -10,7 +10,7 @@
 ; Clamped from below only (std::max(0.f, d)): only x <= 1 is checked.
 ; REMARK: remark: <unknown>:0:0: replaced 'powf' (lowering guarded-inline-integer, exponent 47.3 = 0x2f4ccd in 8.16, max abs error 0.0197; guarded by x <= 1; the original call otherwise; left out: exponent conversion, s == 0 case)
 ; CHECK-LABEL: @below_only(
-; CHECK-NOT:   fcmp oge
+; CHECK-NOT:   icmp sgt
 ; CHECK:       %fastpow.in.domain = fcmp ole float %c, 1.000000e+00
 ; CHECK-NEXT:  br i1 %fastpow.in.domain, label %fastpow.fast, label %fastpow.libcall, !prof ![[LIKELY:[0-9]+]]
 ; CHECK:       fastpow.fast:
@@ -30,9 +30,11 @@ define float @below_only(float %x) {
   ret float %r
 }
 
-; Nothing known: both bounds (the ordered compares also reject NaN).
+; Nothing known: both bounds. The lower one tests the sign bit, so -0 takes
+; the call too; the upper one is ordered, so NaN does.
 ; CHECK-LABEL: @unclamped(
-; CHECK:       %[[LO:.*]] = fcmp oge float %x, 0.000000e+00
+; CHECK:       %[[BITS:.*]] = bitcast float %x to i32
+; CHECK-NEXT:  %[[LO:.*]] = icmp sgt i32 %[[BITS]], -1
 ; CHECK-NEXT:  %[[HI:.*]] = fcmp ole float %x, 1.000000e+00
 ; CHECK-NEXT:  %fastpow.in.domain = and i1 %[[LO]], %[[HI]]
 define float @unclamped(float %x) {
@@ -94,8 +96,11 @@ define float @runtime_exponent(float %x, ptr %m) {
 
 ; Vector calls check every lane.
 ; CHECK-LABEL: @vector(
-; CHECK:       %[[V:.*]] = and <4 x i1>
-; CHECK-NEXT:  %fastpow.in.domain = call i1 @llvm.vector.reduce.and.v4i1(<4 x i1> %[[V]])
+; CHECK:       %[[LO:.*]] = icmp sgt <4 x i32>
+; CHECK:       %[[HI:.*]] = fcmp ole <4 x float>
+; CHECK-NEXT:  %[[ALLLO:.*]] = call i1 @llvm.vector.reduce.and.v4i1(<4 x i1> %[[LO]])
+; CHECK-NEXT:  %[[ALLHI:.*]] = call i1 @llvm.vector.reduce.and.v4i1(<4 x i1> %[[HI]])
+; CHECK-NEXT:  %fastpow.in.domain = and i1 %[[ALLLO]], %[[ALLHI]]
 ; CHECK:       call <4 x float> @llvm.pow.v4f32(<4 x float> %x, {{.*}}), !fastpow.cold
 define <4 x float> @vector(<4 x float> %x) {
   %r = call <4 x float> @llvm.pow.v4f32(<4 x float> %x, <4 x float> splat (float 1.050000e+01))

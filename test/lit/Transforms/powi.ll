@@ -36,3 +36,35 @@ define <4 x float> @vector_runtime(<4 x float> %x, i32 %n) {
   %r = call <4 x float> @llvm.powi.v4f32.i32(<4 x float> %c, i32 %n)
   ret <4 x float> %r
 }
+
+; Unclamped vector base, run-time exponent: the lane checks are reduced one
+; by one (valid IR).
+; CHECK-LABEL: @vector_unclamped(
+; CHECK:       call i1 @llvm.vector.reduce.and.v4i1
+; CHECK:       %fastpow.in.domain = and i1
+define <4 x float> @vector_unclamped(<4 x float> %x, i32 %n) {
+  %r = call <4 x float> @llvm.powi.v4f32.i32(<4 x float> %x, i32 %n)
+  ret <4 x float> %r
+}
+
+; An i8 exponent is widened before the range check (256 does not fit i8).
+; CHECK-LABEL: @narrow(
+; CHECK:       %[[W:.*]] = sext i8 %n to i32
+; CHECK-NEXT:  %fastpow.in.domain = icmp ult i32 %[[W]], 256
+define float @narrow(float %x, i8 %n) {
+  %lo = call float @llvm.minnum.f32(float %x, float 1.0)
+  %c = call float @llvm.maxnum.f32(float %lo, float 0.0)
+  %r = call float @llvm.powi.f32.i8(float %c, i8 %n)
+  ret float %r
+}
+
+; 2^64 + 3 is not 3: out of every range, left alone.
+; CHECK-LABEL: @wide_constant(
+; CHECK-NOT:   fmul
+; CHECK:       call float @llvm.powi.f32.i128(float %c, i128 18446744073709551619)
+define float @wide_constant(float %x) {
+  %lo = call float @llvm.minnum.f32(float %x, float 1.0)
+  %c = call float @llvm.maxnum.f32(float %lo, float 0.0)
+  %r = call float @llvm.powi.f32.i128(float %c, i128 18446744073709551619)
+  ret float %r
+}

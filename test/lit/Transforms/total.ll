@@ -19,14 +19,15 @@ define float @anything(float %x) {
   ret float %r
 }
 
-; Clamped from below (and so not NaN): no sign or NaN handling.
+; Clamped from below, away from 0 (so neither negative, -0 nor NaN): no
+; sign or NaN handling.
 ; REMARK: replaced 'powf' (lowering total-branch-free, exponent 6.35, max abs error 0.0197; left out: negative-base handling, NaN-base check)
-; CHECK-LABEL: @below_only(
+; CHECK-LABEL: @positive(
 ; CHECK-NOT:   2143289344
 ; CHECK-NOT:   -2147483648
 ; CHECK:       ret float
-define float @below_only(float %x) {
-  %c = call float @llvm.maxnum.f32(float %x, float 0.0)
+define float @positive(float %x) {
+  %c = call float @llvm.maxnum.f32(float %x, float 0.25)
   %r = call float @powf(float %c, float 0x4019666660000000)
   ret float %r
 }

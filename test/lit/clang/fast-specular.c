@@ -22,7 +22,7 @@ float spec(float d) {
 
 // Nothing known of d: the fast path where d is in [0, 1], powf elsewhere.
 // FAST-LABEL: @raw(
-// FAST:       fcmp oge float %{{.*}}, 0.000000e+00
+// FAST:       icmp sgt i32 %{{.*}}, -1
 // FAST:       fcmp ole float %{{.*}}, 1.000000e+00
 // FAST:       and i32 %{{.*}}, 8388607
 // FAST:       call float @powf(float noundef %{{.*}}, float noundef 0x4019666660000000){{.*}}!fastpow.cold
