@@ -18,6 +18,7 @@ config.substitutions.append(
 config.substitutions.append(
     ("%clang-fastpow", f"clang {config.clang_plugin_flags}"))
 config.substitutions.append(("%plugin", config.plugin))
+config.substitutions.append(("%fastpow-include", config.fastpow_include))
 config.available_features.add(f"llvm{config.llvm_major}")
 import platform
 if platform.machine() in ("x86_64", "AMD64"):

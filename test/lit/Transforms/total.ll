@@ -55,3 +55,14 @@ define float @runtime(float %x, float %s) {
 }
 
 declare float @powf(float, float)
+
+; |x| <= 1 known (a signed clamp): no reciprocal.
+; CHECK-LABEL: @signed_unit(
+; CHECK-NOT:   fdiv
+; CHECK:       ret float
+define float @signed_unit(float %x) {
+  %lo = call float @llvm.maxnum.f32(float %x, float -1.0)
+  %c = call float @llvm.minnum.f32(float %lo, float 1.0)
+  %r = call float @powf(float %c, float 0x4019666660000000)
+  ret float %r
+}

@@ -17,3 +17,11 @@ void shade_row(float *restrict out, const float *restrict in, int n) {
   for (int i = 0; i < n; ++i)
     out[i] = powf(clamp01(in[i]), 6.35f);
 }
+
+// RUN: %clang-fastpow -O3 -mllvm -fast-specular -mllvm -fast-specular-policy=total -Rpass=loop-vectorize -S -o /dev/null %s 2>&1 | FileCheck %s --check-prefix=TOTAL
+// Unclamped: a guard would keep the vectorizer away; the total form does not.
+// TOTAL: vectorize.c:[[@LINE+2]]:3: remark: vectorized loop
+void shade_unclamped(float *restrict out, const float *restrict in, int n) {
+  for (int i = 0; i < n; ++i)
+    out[i] = powf(in[i], 6.35f);
+}
