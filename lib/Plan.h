@@ -55,6 +55,11 @@ struct Decision {
   const char *MissedName = nullptr; // Set when the call is left alone.
   std::string Reason;
 
+  static Decision take(Plan P) {
+    Decision D;
+    D.P = std::move(P);
+    return D;
+  }
   static Decision leave(const char *Name, std::string Why) {
     Decision D;
     D.MissedName = Name;

@@ -72,9 +72,7 @@ Decision planTotal(Plan Pl, const FPRange &Base) {
     Pl.LeftOut.push_back("NaN-base check");
   if (!F.BaseMayBeSubnormal)
     Pl.LeftOut.push_back("subnormal renormalization");
-  Decision D;
-  D.P = Pl;
-  return D;
+  return Decision::take(Pl);
 }
 
 } // namespace
@@ -103,17 +101,13 @@ Decision planPow(const PowCall &P, const TargetLibraryInfo &TLI,
     Pl.Exponent = *S;
     if (*S == 0) {
       Pl.How = Strategy::FoldToOne;
-      Decision D;
-      D.P = Pl;
-      return D;
+      return Decision::take(Pl);
     }
     if (*S >= 1 && *S < 4294967296.0 && std::floor(*S) == *S &&
         chainMultiplies(unsigned(*S)) <= Opts.MaxChainMultiplies) {
       Pl.How = Strategy::Chain;
       Pl.ChainN = unsigned(*S);
-      Decision D;
-      D.P = Pl;
-      return D;
+      return Decision::take(Pl);
     }
   }
 
@@ -190,9 +184,7 @@ Decision planPow(const PowCall &P, const TargetLibraryInfo &TLI,
     Pl.LeftOut.push_back("x == 1 case");
   if (!F.ExponentMayBeZero)
     Pl.LeftOut.push_back("s == 0 case");
-  Decision D;
-  D.P = Pl;
-  return D;
+  return Decision::take(Pl);
 }
 
 } // namespace fastpow
