@@ -43,6 +43,15 @@ Type *withShapeOf(Type *Scalar, Type *Like) {
   return Scalar;
 }
 
+/// The high and low 32-bit words of a double (or of each lane).
+std::pair<Value *, Value *> splitDouble(IRBuilderBase &B, Value *D, Type *WordTy,
+                                        const Twine &Name) {
+  Value *Bits = B.CreateBitCast(D, withShapeOf(B.getInt64Ty(), D->getType()), Name);
+  Value *Hi = B.CreateTrunc(B.CreateLShr(Bits, 32), WordTy, Name + ".hi");
+  Value *Lo = B.CreateTrunc(Bits, WordTy, Name + ".lo");
+  return {Hi, Lo};
+}
+
 /// The exponent's register value at run time: 8.16 from a float or double
 /// s (converted through float, like the runtime), or n << 16 for powi.
 Value *runtimeFixed(IRBuilderBase &B, IRBuilderOps &O, Value *S, Type *WordTy) {
@@ -61,10 +70,7 @@ Value *runtimeFixed(IRBuilderBase &B, IRBuilderOps &O, Value *S, Type *WordTy) {
   }
   // A double exponent goes through float, as in the runtime.
   Value *Bits = B.CreateBitCast(B.CreateFPTrunc(S, FloatTy), WordTy);
-  Type *Int64Ty = withShapeOf(B.getInt64Ty(), S->getType());
-  Value *Wide = B.CreateBitCast(S, Int64Ty);
-  Value *Hi = B.CreateTrunc(B.CreateLShr(Wide, 32), WordTy);
-  Value *Lo = B.CreateTrunc(Wide, WordTy);
+  auto [Hi, Lo] = splitDouble(B, S, WordTy, "fastpow.s");
   return O.name(doubleExponentToFixed(O, Bits, Hi, Lo), "fastpow.s16");
 }
 
@@ -79,10 +85,7 @@ Value *emitDatapath(IRBuilderBase &B, const PowCall &P, const Plan &Pl) {
     Value *R = fastpowBits(O, Bits, S, Pl.Facts, *Pl.C);
     return B.CreateBitCast(R, X->getType(), "fastpow");
   }
-  Type *Int64Ty = withShapeOf(B.getInt64Ty(), X->getType());
-  Value *Bits = B.CreateBitCast(X, Int64Ty, "fastpow.x");
-  Value *Hi = B.CreateTrunc(B.CreateLShr(Bits, 32), WordTy, "fastpow.hi");
-  Value *Lo = B.CreateTrunc(Bits, WordTy, "fastpow.lo");
+  auto [Hi, Lo] = splitDouble(B, X, WordTy, "fastpow.x");
   Value *R = fastpowDoubleBits(O, Hi, Lo, S, Pl.Facts);
   Value *Single = B.CreateBitCast(R, withShapeOf(B.getFloatTy(), X->getType()));
   return B.CreateFPExt(Single, X->getType(), "fastpow");
@@ -92,11 +95,8 @@ Value *emitTotal(IRBuilderBase &B, const PowCall &P, const Plan &Pl) {
   Value *X = P.base();
   Type *WordTy = withShapeOf(B.getInt32Ty(), X->getType());
   IRBuilderOps O(B, WordTy);
-  Value *S = P.exponent();
-  if (S->getType()->isIntOrIntVectorTy()) // powi with a negative constant.
-    S = B.CreateSIToFP(S, X->getType());
   Value *XBits = B.CreateBitCast(X, WordTy, "fastpow.x");
-  Value *SBits = B.CreateBitCast(S, WordTy, "fastpow.s");
+  Value *SBits = B.CreateBitCast(P.exponent(), WordTy, "fastpow.s");
   Value *R = fastpowTotalBits(O, XBits, SBits, Pl.Facts);
   return B.CreateBitCast(R, X->getType(), "fastpow");
 }

@@ -9,9 +9,9 @@
 ; CHECK-LABEL: @clamped(
 ; CHECK:       %fastpow.x = bitcast double %c to i64
 ; CHECK-NEXT:  %[[HI64:.*]] = lshr i64 %fastpow.x, 32
-; CHECK-NEXT:  %fastpow.hi = trunc i64 %[[HI64]] to i32
-; CHECK-NEXT:  %fastpow.lo = trunc i64 %fastpow.x to i32
-; CHECK:       lshr i32 %fastpow.lo, 29
+; CHECK-NEXT:  %fastpow.x.hi = trunc i64 %[[HI64]] to i32
+; CHECK-NEXT:  %fastpow.x.lo = trunc i64 %fastpow.x to i32
+; CHECK:       lshr i32 %fastpow.x.lo, 29
 ; CHECK:       %fastpow.neglog16 = add i32
 ; CHECK:       mul nuw i64 %{{.*}}, 3099853
 ; CHECK:       %r = fpext float %{{.*}} to double
