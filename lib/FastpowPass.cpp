@@ -78,6 +78,38 @@ std::string guardText(const Plan &Pl) {
   return "guarded by " + join(Checks, ", ") + "; the original call otherwise";
 }
 
+/// The pieces the emitted code leaves out because the facts settle them.
+SmallVector<StringRef, 8> leftOut(const Plan &Pl) {
+  SmallVector<StringRef, 8> Pieces;
+  const SiteFacts &F = Pl.Facts;
+  if (Pl.How == Strategy::Total) {
+    if (!F.BaseMayBeNegative)
+      Pieces.push_back("negative-base handling");
+    if (!F.BaseMayBeAboveOne)
+      Pieces.push_back("reciprocal for |x| > 1");
+    if (!F.BaseMayBeNaN)
+      Pieces.push_back("NaN-base check");
+    if (!F.BaseMayBeSubnormal)
+      Pieces.push_back("subnormal renormalization");
+    return Pieces;
+  }
+  if (Pl.How != Strategy::Datapath)
+    return Pieces;
+  if (!Pl.guarded())
+    Pieces.push_back("range guard");
+  if (Pl.ExponentIsConstant)
+    Pieces.push_back("exponent conversion");
+  if (!F.BaseMayBeSubnormal)
+    Pieces.push_back("subnormal renormalization");
+  if (!F.BaseMayBeZero)
+    Pieces.push_back("x == 0 case");
+  if (!F.BaseMayBeOne)
+    Pieces.push_back("x == 1 case");
+  if (!F.ExponentMayBeZero)
+    Pieces.push_back("s == 0 case");
+  return Pieces;
+}
+
 void reportTransformed(OptimizationRemarkEmitter &ORE, const PowCall &P,
                        const Plan &Pl, const LoopInfo &LI) {
   ORE.emit([&] {
@@ -90,8 +122,9 @@ void reportTransformed(OptimizationRemarkEmitter &ORE, const PowCall &P,
         << ore::NV("MaxAbsError", str(format("%.4f", k::MaxAbsError)));
     if (Pl.guarded())
       R << "; " << ore::NV("Guard", guardText(Pl));
-    if (!Pl.LeftOut.empty())
-      R << "; left out: " << ore::NV("LeftOut", join(Pl.LeftOut, ", "));
+    SmallVector<StringRef, 8> Omitted = leftOut(Pl);
+    if (!Omitted.empty())
+      R << "; left out: " << ore::NV("LeftOut", join(Omitted, ", "));
     R << ")";
     if (Pl.guarded() && LI.getLoopFor(P.Call->getParent()))
       R << ". In a loop the guard's cold call keeps the loop vectorizer away: "

@@ -125,11 +125,6 @@ Value *emitFastPath(IRBuilderBase &B, const PowCall &P, const Plan &Pl) {
   llvm_unreachable("unknown strategy");
 }
 
-/// Reduces a per-lane check to one bit (every lane must pass).
-Value *allLanes(IRBuilderBase &B, Value *Check) {
-  return Check->getType()->isVectorTy() ? B.CreateAndReduce(Check) : Check;
-}
-
 /// True where the fast path's domain holds: each check the facts did not
 /// settle, over every lane of a vector call.
 Value *emitGuardCondition(IRBuilderBase &B, const PowCall &P, const Plan &Pl) {
@@ -157,9 +152,17 @@ Value *emitGuardCondition(IRBuilderBase &B, const PowCall &P, const Plan &Pl) {
       Checks.push_back(B.CreateFCmpOLT(S, ConstantFP::get(S->getType(), 256.0)));
     }
   }
-  Value *Cond = allLanes(B, Checks.front());
-  for (Value *C : ArrayRef<Value *>(Checks).drop_front())
-    Cond = B.CreateAnd(Cond, allLanes(B, C));
+  // Lane checks are and-ed as vectors and reduced once; a scalar check (a
+  // powi exponent next to a vector base) joins after the reduction.
+  Value *Lanes = nullptr, *Cond = nullptr;
+  for (Value *C : Checks) {
+    Value *&Acc = C->getType()->isVectorTy() ? Lanes : Cond;
+    Acc = Acc ? B.CreateAnd(Acc, C) : C;
+  }
+  if (Lanes) {
+    Value *All = B.CreateAndReduce(Lanes);
+    Cond = Cond ? B.CreateAnd(All, Cond) : All;
+  }
   Cond->setName("fastpow.in.domain");
   return Cond;
 }

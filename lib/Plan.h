@@ -43,8 +43,6 @@ struct Plan {
   bool GuardExponent = false; // 0 <= s < 256 for a run-time s
 
   SiteFacts Facts;
-  /// Pieces the emitted code leaves out because the facts settle them.
-  llvm::SmallVector<llvm::StringRef, 8> LeftOut;
 
   bool guarded() const { return GuardLow || GuardHigh || GuardNaN || GuardExponent; }
 };

@@ -64,14 +64,6 @@ Decision planTotal(Plan Pl, const FPRange &Base) {
                          (!Base.KnownNotSubnormal && MagLo < 0x1p-126 && MagHi > 0);
   F.BaseMayBeZero = MagLo <= 0.0;
   F.BaseMayBeOne = MagLo <= 1.0 && MagHi >= 1.0;
-  if (!F.BaseMayBeNegative)
-    Pl.LeftOut.push_back("negative-base handling");
-  if (!F.BaseMayBeAboveOne)
-    Pl.LeftOut.push_back("reciprocal for |x| > 1");
-  if (!F.BaseMayBeNaN)
-    Pl.LeftOut.push_back("NaN-base check");
-  if (!F.BaseMayBeSubnormal)
-    Pl.LeftOut.push_back("subnormal renormalization");
   return Decision::take(Pl);
 }
 
@@ -172,18 +164,6 @@ Decision planPow(const PowCall &P, const TargetLibraryInfo &TLI,
   F.BaseMayBeZero = Base.mayBeZero();
   F.BaseMayBeOne = Base.mayBeOne();
   F.ExponentMayBeZero = !S; // A positive constant is never 0 in the register.
-  if (!Pl.guarded())
-    Pl.LeftOut.push_back("range guard");
-  if (S)
-    Pl.LeftOut.push_back("exponent conversion");
-  if (!F.BaseMayBeSubnormal)
-    Pl.LeftOut.push_back("subnormal renormalization");
-  if (!F.BaseMayBeZero)
-    Pl.LeftOut.push_back("x == 0 case");
-  if (!F.BaseMayBeOne)
-    Pl.LeftOut.push_back("x == 1 case");
-  if (!F.ExponentMayBeZero)
-    Pl.LeftOut.push_back("s == 0 case");
   return Decision::take(Pl);
 }
 

@@ -244,9 +244,13 @@ typename Ops::Word exponentToFixed(Ops &O, typename Ops::Word SBits,
   auto Shift = O.umin(O.sub(O.lit(134), Exp), O.lit(31));
   auto Half = O.lshr(O.shlVar(O.lit(1), Shift), 1);
   auto Rounded = O.lshrVar(O.add(Mant, Half), Shift);
-  auto Left = O.shlVar(Mant, O.umin(O.sub(Exp, O.lit(134)), O.lit(8)));
-  auto AboveRange = O.ult(O.lit(142), Exp);
-  auto LeftOrMax = O.select(AboveRange, O.lit(FixedMax), Left);
+  // In 8.16, every s >= 256 saturates: no left shift to build.
+  auto LeftOrMax = O.lit(FixedMax);
+  if (FixedMax > PaperCore.FixedMax) {
+    auto Left = O.shlVar(Mant, O.umin(O.sub(Exp, O.lit(134)), O.lit(8)));
+    auto AboveRange = O.ult(O.lit(142), Exp);
+    LeftOrMax = O.select(AboveRange, O.lit(FixedMax), Left);
+  }
   auto ShiftsLeft = O.ult(O.lit(134), Exp);
   auto Scaled = O.select(ShiftsLeft, LeftOrMax, Rounded);
   auto Fixed = O.umin(Scaled, O.lit(FixedMax));

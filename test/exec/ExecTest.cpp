@@ -9,6 +9,7 @@
 //
 //===----------------------------------------------------------------------===//
 
+#include "fastpow/Chain.h"
 #include "fastpow/FloatBits.h"
 #include "fastpow/fastpow.h"
 
@@ -126,7 +127,8 @@ const ConstantKernel Kernels[] = {
 /// The reference for powf(clamp01(x), s) as the pass lowers it: a multiply
 /// chain for small integers, the paper's core below 256, the wide above.
 float referenceFor(float S, float X) {
-  if (S == 3.0f || S == 10.0f)
+  if (S == std::floor(S) && S >= 1 &&
+      fastpow::chainMultiplies(unsigned(S)) <= fastpow::DefaultMaxChainMultiplies)
     return fastpow_chain_f32(X, unsigned(S));
   if (S >= 256.0f)
     return fastpowf_wide(X, S);

@@ -98,9 +98,8 @@ define float @runtime_exponent(float %x, ptr %m) {
 ; CHECK-LABEL: @vector(
 ; CHECK:       %[[LO:.*]] = icmp sgt <4 x i32>
 ; CHECK:       %[[HI:.*]] = fcmp ole <4 x float>
-; CHECK-NEXT:  %[[ALLLO:.*]] = call i1 @llvm.vector.reduce.and.v4i1(<4 x i1> %[[LO]])
-; CHECK-NEXT:  %[[ALLHI:.*]] = call i1 @llvm.vector.reduce.and.v4i1(<4 x i1> %[[HI]])
-; CHECK-NEXT:  %fastpow.in.domain = and i1 %[[ALLLO]], %[[ALLHI]]
+; CHECK-NEXT:  %[[BOTH:.*]] = and <4 x i1> %[[LO]], %[[HI]]
+; CHECK-NEXT:  %fastpow.in.domain = call i1 @llvm.vector.reduce.and.v4i1(<4 x i1> %[[BOTH]])
 ; CHECK:       call <4 x float> @llvm.pow.v4f32(<4 x float> %x, {{.*}}), !fastpow.cold
 define <4 x float> @vector(<4 x float> %x) {
   %r = call <4 x float> @llvm.pow.v4f32(<4 x float> %x, <4 x float> splat (float 1.050000e+01))
