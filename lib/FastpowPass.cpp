@@ -49,17 +49,21 @@ StringRef loweringName(const Plan &Pl) {
   }
   if (Pl.IsDouble)
     return Pl.guarded() ? "guarded-inline-integer-double" : "inline-integer-double";
-  if (Pl.C == &WideCore)
+  if (Pl.Mul == Multiplier::Fmul)
+    return Pl.guarded() ? "guarded-inline-fmul" : "inline-fmul";
+  if (Pl.Mul == Multiplier::Wide)
     return Pl.guarded() ? "guarded-inline-integer-wide" : "inline-integer-wide";
   return Pl.guarded() ? "guarded-inline-integer" : "inline-integer";
 }
 
 std::string exponentText(const Plan &Pl) {
+  bool Fmul = Pl.How == Strategy::Datapath && Pl.Mul == Multiplier::Fmul;
   if (!Pl.ExponentIsConstant)
-    return Pl.C == &WideCore ? "run-time exponent converted to 16.16"
-                             : "run-time exponent converted to 8.16";
+    return Fmul ? "run-time exponent, multiplied in float"
+           : Pl.C == &WideCore ? "run-time exponent converted to 16.16"
+                               : "run-time exponent converted to 8.16";
   std::string Text = "exponent " + str(format("%g", Pl.Exponent));
-  if (Pl.How == Strategy::Datapath)
+  if (Pl.How == Strategy::Datapath && !Fmul)
     Text += " = " + str(format_hex(Pl.Fixed, Pl.C == &WideCore ? 10 : 8)) +
             (Pl.C == &WideCore ? " in 16.16" : " in 8.16");
   return Text;
@@ -74,7 +78,7 @@ std::string guardText(const Plan &Pl) {
   if (Pl.GuardNaN)
     Checks.push_back("x not NaN");
   if (Pl.GuardExponent)
-    Checks.push_back("0 <= s < 256");
+    Checks.push_back(Pl.Mul == Multiplier::Fmul ? "s >= 0" : "0 <= s < 256");
   return "guarded by " + join(Checks, ", ") + "; the original call otherwise";
 }
 
@@ -97,7 +101,7 @@ SmallVector<StringRef, 8> leftOut(const Plan &Pl) {
     return Pieces;
   if (!Pl.guarded())
     Pieces.push_back("range guard");
-  if (Pl.ExponentIsConstant)
+  if (Pl.ExponentIsConstant && Pl.Mul != Multiplier::Fmul)
     Pieces.push_back("exponent conversion");
   if (!F.BaseMayBeSubnormal)
     Pieces.push_back("subnormal renormalization");

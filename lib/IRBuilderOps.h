@@ -22,6 +22,7 @@ public:
   using Word = llvm::Value *;
   using Wide = llvm::Value *;
   using Bool = llvm::Value *;
+  using Real = llvm::Value *;
 
   /// \p WordTy is i32 or <N x i32>; the wide type has the same shape.
   IRBuilderOps(llvm::IRBuilderBase &B, llvm::Type *WordTy)
@@ -50,6 +51,9 @@ public:
   Word umin(Word A, Word C) {
     return B.CreateBinaryIntrinsic(llvm::Intrinsic::umin, A, C);
   }
+  Word smax(Word A, Word C) {
+    return B.CreateBinaryIntrinsic(llvm::Intrinsic::smax, A, C);
+  }
   Bool ult(Word A, Word C) { return B.CreateICmpULT(A, C); }
   Bool eq(Word A, Word C) { return B.CreateICmpEQ(A, C); }
   Word select(Bool C, Word T, Word F) { return B.CreateSelect(C, T, F); }
@@ -71,6 +75,18 @@ public:
     // The operand is below 2^31, so the signed conversion (one instruction
     // on most targets) is exact where the datapath uses it.
     return B.CreateBitCast(B.CreateSIToFP(A, floatTy()), WordTy);
+  }
+  Real litReal(float V) { return llvm::ConstantFP::get(floatTy(), V); }
+  Real toReal(Word A) { return B.CreateSIToFP(A, floatTy()); }
+  Real fmul(Real A, Real C) { return B.CreateFMul(A, C); }
+  Real minReal(Real A, float C) {
+    // a < c ? a : c: one minss/minps on x86, c for a NaN a.
+    Real Limit = litReal(C);
+    return B.CreateSelect(B.CreateFCmpOLT(A, Limit), A, Limit);
+  }
+  Word truncToWord(Real A) { return B.CreateFPToSI(A, WordTy); }
+  Bool realIsZero(Real A) {
+    return B.CreateFCmpOEQ(A, llvm::ConstantFP::get(A->getType(), 0.0));
   }
   Word recipBits(Word A) {
     llvm::Value *One = llvm::ConstantFP::get(floatTy(), 1.0);

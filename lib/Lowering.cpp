@@ -74,10 +74,31 @@ Value *runtimeFixed(IRBuilderBase &B, IRBuilderOps &O, Value *S, Type *WordTy) {
   return O.name(doubleExponentToFixed(O, Bits, Hi, Lo), "fastpow.s16");
 }
 
+/// The fmul core's exponent: s itself, as float lanes shaped like \p FloatTy
+/// (powi's integer, converted; a scalar one splatted for a vector base).
+Value *floatExponent(IRBuilderBase &B, const PowCall &P, const Plan &Pl,
+                     Type *FloatTy) {
+  if (Pl.ExponentIsConstant)
+    return ConstantFP::get(FloatTy, float(Pl.Exponent));
+  Value *S = P.exponent();
+  if (S->getType()->isIntOrIntVectorTy()) {
+    S = B.CreateSIToFP(S, withShapeOf(B.getFloatTy(), S->getType()), "fastpow.s");
+    if (auto *VT = dyn_cast<VectorType>(FloatTy); VT && !S->getType()->isVectorTy())
+      S = B.CreateVectorSplat(VT->getElementCount(), S);
+  }
+  return S;
+}
+
 Value *emitDatapath(IRBuilderBase &B, const PowCall &P, const Plan &Pl) {
   Value *X = P.base();
   Type *WordTy = withShapeOf(B.getInt32Ty(), X->getType());
   IRBuilderOps O(B, WordTy);
+  if (Pl.Mul == Multiplier::Fmul) {
+    Value *Bits = B.CreateBitCast(X, WordTy, "fastpow.x");
+    Value *S = floatExponent(B, P, Pl, X->getType());
+    Value *R = fastpowFmulBits(O, Bits, S, Pl.Facts);
+    return B.CreateBitCast(R, X->getType(), "fastpow");
+  }
   Value *S = Pl.ExponentIsConstant ? O.lit(Pl.Fixed)
                                    : runtimeFixed(B, O, P.exponent(), WordTy);
   if (!Pl.IsDouble) {
@@ -142,14 +163,19 @@ Value *emitGuardCondition(IRBuilderBase &B, const PowCall &P, const Plan &Pl) {
     Checks.push_back(B.CreateFCmpORD(X, X));
   if (Pl.GuardExponent) {
     Value *S = P.exponent();
-    if (S->getType()->isIntOrIntVectorTy()) {
+    if (S->getType()->isIntOrIntVectorTy() && Pl.Mul == Multiplier::Fmul) {
+      Checks.push_back(B.CreateICmpSGE(S, ConstantInt::get(S->getType(), 0)));
+    } else if (S->getType()->isIntOrIntVectorTy()) {
       // Signed n in [0, 256); narrow types are widened first so 256 fits.
       if (S->getType()->getScalarSizeInBits() < 32)
         S = B.CreateSExt(S, withShapeOf(B.getInt32Ty(), S->getType()));
       Checks.push_back(B.CreateICmpULT(S, ConstantInt::get(S->getType(), 256)));
     } else {
+      // Ordered: a NaN exponent takes the call. The fmul core has no upper
+      // limit (s = +inf included).
       Checks.push_back(B.CreateFCmpOGE(S, ConstantFP::get(S->getType(), 0.0)));
-      Checks.push_back(B.CreateFCmpOLT(S, ConstantFP::get(S->getType(), 256.0)));
+      if (Pl.Mul != Multiplier::Fmul)
+        Checks.push_back(B.CreateFCmpOLT(S, ConstantFP::get(S->getType(), 256.0)));
     }
   }
   // Lane checks are and-ed as vectors and reduced once; a scalar check (a

@@ -26,7 +26,7 @@ StringRef policyName(MissingFactPolicy P) {
 static Error invalid(StringRef Param, StringRef Why) {
   return make_error<StringError>(
       formatv("invalid fastpow pass parameter '{0}': {1} (expected "
-              "policy=guard|total|leave, double, no-double, max-chain=N, "
+              "policy=guard|total|leave, variant=fmul|paper, double, no-double, max-chain=N, "
               "opt-in-only, no-missed-remarks)",
               Param, Why)
           .str(),
@@ -47,6 +47,14 @@ Expected<FastpowOptions> parseFastpowOptions(StringRef Params) {
       if (!Policy)
         return invalid(Param, "unknown policy");
       Opts.Policy = *Policy;
+    } else if (Param.consume_front("variant=")) {
+      auto Core = StringSwitch<std::optional<CoreChoice>>(Param)
+                      .Case("fmul", CoreChoice::Fmul)
+                      .Case("paper", CoreChoice::Paper)
+                      .Default(std::nullopt);
+      if (!Core)
+        return invalid(Param, "unknown variant");
+      Opts.Core = *Core;
     } else if (Param.consume_front("max-chain=")) {
       unsigned N;
       if (Param.getAsInteger(10, N) || N > 64)

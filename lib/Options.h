@@ -18,8 +18,16 @@ enum class MissingFactPolicy {
   Leave, // Leave the call alone, with a missed remark.
 };
 
+/// The fixed-point multiply of the paper, or the float one (Datapath.h).
+enum class CoreChoice {
+  Fmul,  // 8.23 log times s in float; every s >= 0.
+  Paper, // Bit-exact paper datapath (8.16), the wide core above 256.
+};
+
 struct FastpowOptions {
   MissingFactPolicy Policy = MissingFactPolicy::Guard;
+  /// The multiplier of float calls (double calls always use the paper's).
+  CoreChoice Core = CoreChoice::Fmul;
   /// Compute double pow in single precision even without afn on the call.
   bool AllowDouble = false;
   /// Longest multiply chain that replaces an integer exponent.
@@ -33,7 +41,7 @@ struct FastpowOptions {
 };
 
 /// Parses the parameters of -passes='fastpow<...>':
-///   policy=guard|total|leave; double / no-double; max-chain=N; opt-in-only;
+///   policy=guard|total|leave; variant=fmul|paper; double / no-double; max-chain=N; opt-in-only;
 ///   no-missed-remarks. Unknown or malformed parameters are an error.
 llvm::Expected<FastpowOptions> parseFastpowOptions(llvm::StringRef Params);
 

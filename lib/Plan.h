@@ -24,6 +24,13 @@ enum class Strategy {
   Total,     // The branch-free form for every x (float only).
 };
 
+/// How s * -log2(x) is formed (Strategy::Datapath, float calls).
+enum class Multiplier {
+  Fmul,  // The log in float times s in float: any s >= 0 (the default).
+  Paper, // The paper's 8.16 x 8.16 integer multiply: s < 256.
+  Wide,  // 8.23 x 16.16: s in [256, 65536), under variant=paper.
+};
+
 struct Plan {
   Strategy How = Strategy::Datapath;
   bool IsDouble = false;
@@ -33,14 +40,15 @@ struct Plan {
   double Exponent = 0;  // When constant.
   uint32_t Fixed = 0;   // Its register value, when constant.
   unsigned ChainN = 0;  // Strategy::Chain.
-  const Core *C = &PaperCore;
+  Multiplier Mul = Multiplier::Fmul;
+  const Core *C = &PaperCore; // The fixed-point core, unless Mul is Fmul.
 
   // Run-time checks the facts did not settle (Strategy::Datapath); any of
   // them failing takes the original call on a cold path.
   bool GuardLow = false;      // x >= 0
   bool GuardHigh = false;     // x <= 1
   bool GuardNaN = false;      // x is not NaN (when both bounds are proven)
-  bool GuardExponent = false; // 0 <= s < 256 for a run-time s
+  bool GuardExponent = false; // s >= 0 (Fmul), else 0 <= s < 256, run-time s
 
   SiteFacts Facts;
 

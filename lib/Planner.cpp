@@ -53,6 +53,7 @@ std::string baseGaps(const FPRange &Base) {
 /// that reaches 0 may hold -0, which has the sign of a negative base.
 Decision planTotal(Plan Pl, const FPRange &Base) {
   Pl.How = Strategy::Total;
+  Pl.Mul = Multiplier::Wide;
   Pl.C = &WideCore;
   double MagLo = Base.Lo >= 0 ? Base.Lo : (Base.Hi < 0 ? -Base.Hi : 0.0);
   double MagHi = std::max(-Base.Lo, Base.Hi);
@@ -116,21 +117,29 @@ Decision planPow(const PowCall &P, const TargetLibraryInfo &TLI,
   bool TotalAllowed = Opts.Policy == MissingFactPolicy::Total && !Pl.IsDouble &&
                       !P.hasIntegerExponent();
 
-  // The exponent must fit a core: constants below 65536 (256 for double),
-  // run-time ones below 256 behind a guard.
+  // The exponent must fit the multiplier: the fmul core takes every s > 0;
+  // the fixed-point cores constants below 65536 (256 for double) and
+  // run-time exponents below 256, behind a guard.
+  bool Fmul = !Pl.IsDouble && Opts.Core == CoreChoice::Fmul;
+  Pl.Mul = Fmul ? Multiplier::Fmul : Multiplier::Paper;
   if (S) {
     double Limit = Pl.IsDouble ? PaperCore.ExponentLimit : WideCore.ExponentLimit;
-    if (!(*S > 0 && *S < Limit)) {
+    if (!(*S > 0 && (Fmul || *S < Limit))) {
       if (TotalAllowed)
         return planTotal(Pl, Base);
       return Decision::leave(
           "ExponentOutOfRange",
-          std::string("the exponent is outside (0, ") +
-              (Pl.IsDouble ? "256" : "65536") + ")" +
+          std::string(Fmul ? "the exponent is not positive"
+                           : std::string("the exponent is outside (0, ") +
+                                 (Pl.IsDouble ? "256" : "65536") + ")") +
               (Pl.IsDouble ? "" : "; policy=total takes it"));
     }
-    Pl.C = *S < PaperCore.ExponentLimit ? &PaperCore : &WideCore;
-    Pl.Fixed = exponentToFixed(APFloat(*S), Pl.C->FixedMax);
+    if (!Fmul) {
+      bool Wide = *S >= PaperCore.ExponentLimit;
+      Pl.Mul = Wide ? Multiplier::Wide : Multiplier::Paper;
+      Pl.C = Wide ? &WideCore : &PaperCore;
+      Pl.Fixed = exponentToFixed(APFloat(*S), Pl.C->FixedMax);
+    }
   } else {
     if (Opts.Policy == MissingFactPolicy::Leave)
       return Decision::leave("ExponentNotConstant",
@@ -159,9 +168,13 @@ Decision planPow(const PowCall &P, const TargetLibraryInfo &TLI,
     Base.MayBeNaN = false;
   }
 
+  // With s >= 1 a zero or subnormal base has s * -log2(x) >= 126 even
+  // without the renormalization (-log2 of the raw bits is at least 126):
+  // the datapath underflows to +0 for them as the full one does.
+  bool AtLeastOne = S && (Fmul ? float(*S) >= 1.0f : Pl.Fixed >= (1u << 16));
   SiteFacts &F = Pl.Facts;
-  F.BaseMayBeSubnormal = Base.mayBeSubnormal();
-  F.BaseMayBeZero = Base.mayBeZero();
+  F.BaseMayBeSubnormal = Base.mayBeSubnormal() && !AtLeastOne;
+  F.BaseMayBeZero = Base.mayBeZero() && !AtLeastOne;
   F.BaseMayBeOne = Base.mayBeOne();
   F.ExponentMayBeZero = !S; // A positive constant is never 0 in the register.
   return Decision::take(Pl);

@@ -43,6 +43,16 @@ static cl::opt<MissingFactPolicy> Policy(
                clEnumValN(MissingFactPolicy::Leave, "leave",
                           "leave such calls alone")));
 
+static cl::opt<CoreChoice> Core(
+    "fast-specular-variant", cl::init(CoreChoice::Fmul),
+    cl::desc("How s * log2(x) is multiplied in float pow calls"),
+    cl::values(clEnumValN(CoreChoice::Fmul, "fmul",
+                          "the log in float times s: every s >= 0, no "
+                          "64-bit multiply (default)"),
+               clEnumValN(CoreChoice::Paper, "paper",
+                          "the paper's 8.16 integer datapath, bit for bit "
+                          "(the wide core for s >= 256)")));
+
 static cl::opt<bool> AllowDouble(
     "fast-specular-double", cl::init(false),
     cl::desc("Also compute double pow in single precision (without this, "
@@ -58,6 +68,7 @@ static cl::opt<unsigned> MaxChain(
 static FastpowOptions pipelineOptions(bool Late) {
   FastpowOptions Opts;
   Opts.Policy = Late ? Policy.getValue() : MissingFactPolicy::Leave;
+  Opts.Core = Core;
   Opts.AllowDouble = AllowDouble;
   Opts.MaxChainMultiplies = MaxChain;
   Opts.OptInOnly = !FastSpecular;

@@ -51,6 +51,15 @@ float fastpowf_wide(float Base, float S) {
   return floatOf(fastpow_wide_bits(bitsOf(Base), fastpow_exponent_to_fixed_wide(S)));
 }
 
+uint32_t fastpow_fmul_bits(uint32_t BaseBits, float S) {
+  ScalarOps O;
+  return fastpowFmulBits(O, BaseBits, S);
+}
+
+float fastpowf_fmul(float Base, float S) {
+  return floatOf(fastpow_fmul_bits(bitsOf(Base), S));
+}
+
 double fastpow_f64_fixed(double Base, uint32_t SFixed) {
   uint64_t Bits;
   std::memcpy(&Bits, &Base, sizeof Bits);

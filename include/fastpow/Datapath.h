@@ -8,10 +8,14 @@
 //
 // An Ops backend provides the types Word (32-bit lane), Wide (64-bit lane),
 // Bool, and: lit, litWide, add, sub, band, bor, lshr, shl, lshrVar, shlVar,
-// bxor, ashr, umin, ult, eq, select, andB, orB, xorB, notB (on Bools), mulWide,
+// bxor, ashr, umin, smax, ult, eq, select, andB, orB, xorB, notB (on Bools), mulWide,
 // lshrWide, ultWide, trunc, intToFloatBits (the bits of a non-negative int
 // converted to float, exact below 2^24), recipBits (the bits of 1.0f / x),
-// and name (labels a value for IR readers; returns it).
+// and name (labels a value for IR readers; returns it). The fmul core also
+// uses a float type Real: toReal (signed int to float, rounded to nearest),
+// fmul, minReal(a, c) (a < c ? a : c, so c for a NaN a), truncToWord (float
+// to signed int, toward zero; only ever given values in [0, 2^31)),
+// realIsZero, and litReal.
 // Arithmetic wraps
 // modulo 2^32 (2^64 for Wide), shift amounts are always below the width.
 //
@@ -83,15 +87,33 @@ struct SiteFacts {
 /// v + {-q, 0, +q}[seg] + {K0, K1, K2}[seg], where q = frac >> 2 and seg is
 /// chosen by the two MSBs of the 23-bit fraction `frac`. This one shape is
 /// both the log2 approximation (Eq. 6) and the 2^eta approximation (Eq. 9).
+/// Both are convex in frac (slopes -5/4, -1, -3/4 and 3/4, 1, 5/4), and with
+/// the truncated q the three lines meet exactly at the segment boundaries,
+/// so the segment's line is the largest of the three: two smax replace the
+/// compares and selects (tested against the literal form for every frac).
 template <class Ops>
 typename Ops::Word threeSegments(Ops &O, typename Ops::Word V,
                                  typename Ops::Word Frac, uint32_t K0,
                                  uint32_t K1, uint32_t K2) {
   auto Quarter = O.lshr(Frac, 2);
-  auto InLow = O.ult(Frac, O.lit(k::SegQuarter));
-  auto InHigh = O.ult(O.lit(k::SegThreeQuarters - 1), Frac);
   // (Operands that emit instructions are built one statement each, so the
   // emitted order does not depend on the host compiler's argument order.)
+  auto Falling = O.sub(O.lit(K0), Quarter);
+  auto FirstTwo = O.smax(Falling, O.lit(K1));
+  auto Rising = O.add(Quarter, O.lit(K2));
+  auto Offset = O.smax(FirstTwo, Rising);
+  return O.add(V, Offset);
+}
+
+/// threeSegments as the paper writes it: the segment picked by compares.
+/// Kept as the specification the max-of-lines form is tested against.
+template <class Ops>
+typename Ops::Word threeSegmentsBySelect(Ops &O, typename Ops::Word V,
+                                         typename Ops::Word Frac, uint32_t K0,
+                                         uint32_t K1, uint32_t K2) {
+  auto Quarter = O.lshr(Frac, 2);
+  auto InLow = O.ult(Frac, O.lit(k::SegQuarter));
+  auto InHigh = O.ult(O.lit(k::SegThreeQuarters - 1), Frac);
   auto NegQuarter = O.sub(O.lit(0), Quarter);
   auto HighSlope = O.select(InHigh, Quarter, O.lit(0));
   auto Slope = O.select(InLow, NegQuarter, HighSlope);
@@ -110,6 +132,13 @@ struct Core {
 };
 inline constexpr Core PaperCore{7, 9, 0x00FFFFFFu, 256.0};
 inline constexpr Core WideCore{0, 16, 0xFFFFFFFFu, 65536.0};
+
+/// The fmul core multiplies in float instead: the 8.23 log converted to
+/// float times s itself, clamped to 126 * 2^23 and truncated back to 16.23.
+/// No exponent register and no 64-bit multiply (which vector units lack),
+/// every s >= 0 (infinity included) is in range, and the log keeps all 23
+/// fraction bits. Float rounding moves T by at most 2^-17 of itself.
+constexpr float FmulProductLimit = float(126u << 23);
 
 /// -log2(x) in 8.23 for the magnitude bits of a float in [0, 1] (Eq. 6).
 template <class Ops>
@@ -131,8 +160,21 @@ typename Ops::Word negLogOfFloat(Ops &O, typename Ops::Word Mag,
                 "fastpow.neglog");
 }
 
-/// 2^-(s * L): the multiply, then 2^eta rebuilt into exponent and mantissa
-/// fields (Eq. 7 to 10); 0 where the result has no normal encoding.
+/// 2^-T for T = n + y in 16.23 fixed point, n < 126: 2^eta rebuilt into
+/// the exponent and mantissa fields (Eq. 7 to 10).
+template <class Ops>
+typename Ops::Word twoToMinus(Ops &O, typename Ops::Word Scaled) {
+  // x^s = 2^-(n+1) * 2^eta with eta = 1 - y formed by inverting y (Eq. 7).
+  auto Y = O.band(Scaled, O.lit(k::FracMask));
+  auto Eta = O.name(O.sub(O.lit(k::FracMask), Y), "fastpow.eta");
+  auto Mantissa = O.name(
+      threeSegments(O, Eta, Eta, k::ExpK0, k::ExpK1, k::ExpK2), "fastpow.mantissa");
+  // Biased exponent 126 - n in bits 30..23; n << 23 is Scaled - Y.
+  return O.add(O.sub(O.lit(k::ExpBase), O.sub(Scaled, Y)), Mantissa);
+}
+
+/// 2^-(s * L) with the fixed-point multiplier of \p C; 0 where the result
+/// has no normal encoding.
 template <class Ops>
 typename Ops::Word powOfNegLog(Ops &O, typename Ops::Word LogIn,
                                typename Ops::Word S, const Core &C) {
@@ -141,15 +183,19 @@ typename Ops::Word powOfNegLog(Ops &O, typename Ops::Word LogIn,
   uint64_t UnderflowAt = uint64_t(126) << (23 + C.ProductShift);
   auto Underflow = O.ultWide(O.litWide(UnderflowAt - 1), Product);
   auto Scaled = O.trunc(O.lshrWide(Product, C.ProductShift));
+  return O.select(Underflow, O.lit(0), twoToMinus(O, Scaled));
+}
 
-  // x^s = 2^-(n+1) * 2^eta with eta = 1 - y formed by inverting y (Eq. 7).
-  auto Y = O.band(Scaled, O.lit(k::FracMask));
-  auto Eta = O.name(O.sub(O.lit(k::FracMask), Y), "fastpow.eta");
-  auto Mantissa = O.name(
-      threeSegments(O, Eta, Eta, k::ExpK0, k::ExpK1, k::ExpK2), "fastpow.mantissa");
-  // Biased exponent 126 - n in bits 30..23; n << 23 is Scaled - Y.
-  auto Result = O.add(O.sub(O.lit(k::ExpBase), O.sub(Scaled, Y)), Mantissa);
-  return O.select(Underflow, O.lit(0), Result);
+/// 2^-(s * L) with the fmul core: L in 8.23, s a float >= 0.
+template <class Ops>
+typename Ops::Word powOfNegLogFmul(Ops &O, typename Ops::Word NegLog,
+                                   typename Ops::Real S) {
+  auto LogValue = O.toReal(NegLog);
+  auto Product = O.name(O.fmul(LogValue, S), "fastpow.product");
+  auto Clamped = O.minReal(Product, FmulProductLimit);
+  auto Scaled = O.name(O.truncToWord(Clamped), "fastpow.t");
+  auto Underflow = O.ult(O.lit((126u << 23) - 1), Scaled);
+  return O.select(Underflow, O.lit(0), twoToMinus(O, Scaled));
 }
 
 /// Saturation (Section IV): x = 1 gives 1, x = 0 gives 0, s = 0 gives 1, in
@@ -183,6 +229,20 @@ typename Ops::Word fastpowBits(Ops &O, typename Ops::Word X,
   return saturate(
       O, Result, [&] { return O.eq(X, O.lit(k::OneBits)); },
       [&] { return O.eq(Mag, O.lit(0)); }, [&] { return O.eq(S, O.lit(0)); }, F);
+}
+
+/// The fmul core's datapath: bits of x^s for x in [0, 1] (float bits, -0
+/// included) and a float s >= 0 (+inf included). The same log and 2^eta
+/// segments as fastpowBits; only the multiply differs.
+template <class Ops>
+typename Ops::Word fastpowFmulBits(Ops &O, typename Ops::Word X,
+                                   typename Ops::Real S,
+                                   const SiteFacts &F = SiteFacts()) {
+  auto Mag = O.name(O.band(X, O.lit(k::MagMask)), "fastpow.mag");
+  auto Result = powOfNegLogFmul(O, negLogOfFloat(O, Mag, F), S);
+  return saturate(
+      O, Result, [&] { return O.eq(X, O.lit(k::OneBits)); },
+      [&] { return O.eq(Mag, O.lit(0)); }, [&] { return O.realIsZero(S); }, F);
 }
 
 /// The datapath for a double x in [0, 1], given as its high and low words,

@@ -18,6 +18,7 @@ struct ScalarOps {
   using Word = uint32_t;
   using Wide = uint64_t;
   using Bool = bool;
+  using Real = float;
 
   static Word lit(uint32_t V) { return V; }
   static Wide litWide(uint64_t V) { return V; }
@@ -40,6 +41,7 @@ struct ScalarOps {
   static Word lshrVar(Word A, Word N) { return A >> N; }
   static Word shlVar(Word A, Word N) { return A << N; }
   static Word umin(Word A, Word B) { return A < B ? A : B; }
+  static Word smax(Word A, Word B) { return int32_t(A) < int32_t(B) ? B : A; }
   static Bool ult(Word A, Word B) { return A < B; }
   static Bool eq(Word A, Word B) { return A == B; }
   static Word select(Bool C, Word T, Word F) { return C ? T : F; }
@@ -49,7 +51,14 @@ struct ScalarOps {
   static Word trunc(Wide A) { return Word(A); }
   static Word name(Word A, const char *) { return A; }
   static Wide name(Wide A, const char *) { return A; }
+  static Real name(Real A, const char *) { return A; }
   static Word intToFloatBits(Word A) { return bitsOf(float(int32_t(A))); }
+  static Real litReal(float V) { return V; }
+  static Real toReal(Word A) { return float(int32_t(A)); }
+  static Real fmul(Real A, Real B) { return A * B; }
+  static Real minReal(Real A, float C) { return A < C ? A : C; }
+  static Word truncToWord(Real A) { return Word(int32_t(A)); }
+  static Bool realIsZero(Real A) { return A == 0.0f; }
   static Word recipBits(Word A) { return bitsOf(1.0f / floatOf(A)); }
 };
 

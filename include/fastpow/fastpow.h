@@ -50,6 +50,13 @@ uint32_t fastpow_exponent_to_fixed_wide(float s);
 uint32_t fastpow_wide_bits(uint32_t base_bits, uint32_t s_fixed_wide);
 float fastpowf_wide(float base, float s);
 
+/* The fmul core (the pass's default for float): the same log and 2^eta
+ * segments with the full 8.23 log, multiplied by s in float, for base in
+ * [0, 1] and any s >= 0 (+inf included): no exponent register, no range
+ * limit on s. */
+uint32_t fastpow_fmul_bits(uint32_t base_bits, float s);
+float fastpowf_fmul(float base, float s);
+
 /* Double base in [0, 1], 8.16 exponent; the result is a float widened.
  * fastpow_f64 converts s to float, then to 8.16. */
 double fastpow_f64_fixed(double base, uint32_t s_fixed);

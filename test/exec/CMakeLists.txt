@@ -4,14 +4,22 @@ set(dir ${CMAKE_CURRENT_SOURCE_DIR})
 set(out ${CMAKE_CURRENT_BINARY_DIR})
 fastpow_compile_kernel(OUTPUT ${out}/kernels_fast.o SOURCE ${dir}/kernels.c
   PREFIX fast FLAGS -O2 -mllvm -fast-specular -mllvm -fast-specular-double)
+fastpow_compile_kernel(OUTPUT ${out}/kernels_paper.o SOURCE ${dir}/kernels.c
+  PREFIX paper FLAGS -O2 -mllvm -fast-specular -mllvm -fast-specular-double
+  -mllvm -fast-specular-variant=paper)
 fastpow_compile_kernel(OUTPUT ${out}/kernels_libm.o SOURCE ${dir}/kernels.c
   PREFIX libm FLAGS -O2)
 fastpow_compile_kernel(OUTPUT ${out}/kernels_std_fast.o SOURCE ${dir}/kernels_std.cpp
   PREFIX fast FLAGS -O2 -mllvm -fast-specular)
+fastpow_compile_kernel(OUTPUT ${out}/kernels_std_paper.o SOURCE ${dir}/kernels_std.cpp
+  PREFIX paper FLAGS -O2 -mllvm -fast-specular -mllvm -fast-specular-variant=paper)
+fastpow_compile_kernel(OUTPUT ${out}/kernels_std_libm.o SOURCE ${dir}/kernels_std.cpp
+  PREFIX libm FLAGS -O2)
 fastpow_compile_kernel(OUTPUT ${out}/kernels_total_fast.o SOURCE ${dir}/kernels_total.c
   PREFIX fast FLAGS -O2 -mllvm -fast-specular -mllvm -fast-specular-policy=total)
 add_executable(fastpow_exec_test ExecTest.cpp
-  ${out}/kernels_fast.o ${out}/kernels_libm.o ${out}/kernels_std_fast.o
+  ${out}/kernels_fast.o ${out}/kernels_paper.o ${out}/kernels_libm.o
+  ${out}/kernels_std_fast.o ${out}/kernels_std_paper.o ${out}/kernels_std_libm.o
   ${out}/kernels_total_fast.o)
 target_link_libraries(fastpow_exec_test PRIVATE fastpow_runtime m Threads::Threads)
 add_test(NAME exec-bit-exact COMMAND fastpow_exec_test)

@@ -34,21 +34,32 @@ struct material {
   float kd, shininess;
 };
 
-extern "C" {
-#define DECLARE(name, s)                                                       \
+// kernels.c and kernels_std.cpp, compiled with -fast-specular (prefix fast_:
+// the default fmul core; paper_: -fast-specular-variant=paper) and without
+// (libm_).
+#define BUILD_KERNELS(P)                                                       \
+  EXPONENTS(P##_DECLARE)                                                       \
+  float P##_clamp(float);                                                      \
+  float P##_below_only(float);                                                 \
+  float P##_material(const material *, float);                                 \
+  double P##_dbl(double);                                                      \
+  float P##_powi1000(float);                                                   \
+  float P##_std_pow(float);                                                    \
+  float P##_std_material(const material *, float);
+#define fast_DECLARE(name, s)                                                  \
   float fast_##name(float);                                                    \
+  void fast_row_##name(float *, const float *, int);
+#define paper_DECLARE(name, s)                                                 \
+  float paper_##name(float);                                                   \
+  void paper_row_##name(float *, const float *, int);
+#define libm_DECLARE(name, s)                                                  \
   float libm_##name(float);                                                    \
-  void fast_row_##name(float *, const float *, int);                           \
   void libm_row_##name(float *, const float *, int);
-EXPONENTS(DECLARE)
-float fast_clamp(float);
-float fast_below_only(float);
-float libm_below_only(float);
-float fast_material(const material *, float);
-double fast_dbl(double);
-float fast_powi100(float);
-float fast_std_pow(float);
-float fast_std_material(const material *, float);
+
+extern "C" {
+BUILD_KERNELS(fast)
+BUILD_KERNELS(paper)
+BUILD_KERNELS(libm)
 float fast_total_any(float);
 float fast_total_runtime(float, float);
 }
@@ -120,24 +131,58 @@ struct ConstantKernel {
   void (*FastRow)(float *, const float *, int), (*LibmRow)(float *, const float *, int);
 };
 
-const ConstantKernel Kernels[] = {
-#define ENTRY(name, s) {#name, s, fast_##name, libm_##name, fast_row_##name, libm_row_##name},
-    EXPONENTS(ENTRY)};
+/// One -fast-specular build of the kernels and the reference it must match.
+struct Build {
+  const char *Variant;
+  bool Fmul; // The default fmul core; else variant=paper.
+  std::vector<ConstantKernel> Kernels;
+  float (*BelowOnly)(float), (*Material)(const material *, float);
+  double (*Dbl)(double);
+  float (*Powi1000)(float), (*StdPow)(float), (*StdMaterial)(const material *, float);
+
+  /// The reference of the datapath this build uses, s in its range.
+  float datapath(float X, float S) const {
+    if (Fmul)
+      return fastpowf_fmul(X, S);
+    return S >= 256.0f ? fastpowf_wide(X, S) : fastpowf(X, S);
+  }
+  /// Whether a run-time exponent takes the fast path.
+  bool exponentInRange(float S) const { return S >= 0 && (Fmul || S < 256); }
+};
+
+Build fmulBuild() {
+  return {"fmul",
+          true,
+          {
+#define FMUL_ENTRY(name, s) {#name, s, fast_##name, libm_##name, fast_row_##name, libm_row_##name},
+              EXPONENTS(FMUL_ENTRY)},
+          fast_below_only, fast_material, fast_dbl, fast_powi1000, fast_std_pow,
+          fast_std_material};
+}
+
+Build paperBuild() {
+  return {"paper",
+          false,
+          {
+#define PAPER_ENTRY(name, s) {#name, s, paper_##name, libm_##name, paper_row_##name, libm_row_##name},
+              EXPONENTS(PAPER_ENTRY)},
+          paper_below_only, paper_material, paper_dbl, paper_powi1000, paper_std_pow,
+          paper_std_material};
+}
 
 /// The reference for powf(clamp01(x), s) as the pass lowers it: a multiply
-/// chain for small integers, the paper's core below 256, the wide above.
-float referenceFor(float S, float X) {
+/// chain for small integers, else the build's datapath.
+float referenceFor(const Build &B, float S, float X) {
   if (S == std::floor(S) && S >= 1 &&
       fastpow::chainMultiplies(unsigned(S)) <= fastpow::DefaultMaxChainMultiplies)
     return fastpow_chain_f32(X, unsigned(S));
-  if (S >= 256.0f)
-    return fastpowf_wide(X, S);
-  return fastpowf(X, S);
+  return B.datapath(X, S);
 }
 
-void checkConstantKernel(const ConstantKernel &K, const std::vector<float> &In) {
+void checkConstantKernel(const Build &B, const ConstantKernel &K,
+                         const std::vector<float> &In) {
   expectSameBits("clamped, fast == reference", K.Name, In, K.Fast,
-                 [&](float X) { return referenceFor(K.S, fast_clamp(X)); });
+                 [&](float X) { return referenceFor(B, K.S, fast_clamp(X)); });
   // fmaxf(-0, +0) may be either zero, and powf(+-0, s) differs in sign only
   // for odd integer s: zeros compare by value there.
   expectSameBits("without flag == libm powf", K.Name, In, K.Libm, [&](float X) {
@@ -146,7 +191,7 @@ void checkConstantKernel(const ConstantKernel &K, const std::vector<float> &In) 
   });
 }
 
-void checkRowExhaustive(const ConstantKernel &K) {
+void checkRowExhaustive(const Build &B, const ConstantKernel &K) {
   // Every float in [0, 1], in chunks, through the vectorized loop.
   const uint32_t Chunk = 1u << 20, End = 0x3F800001;
   std::vector<float> In(Chunk), Out(Chunk);
@@ -156,7 +201,7 @@ void checkRowExhaustive(const ConstantKernel &K) {
       In[I] = floatOf(Begin + I);
     K.FastRow(Out.data(), In.data(), N);
     for (int I = 0; I < N; ++I)
-      if (bitsOf(Out[I]) != bitsOf(referenceFor(K.S, In[I]))) {
+      if (bitsOf(Out[I]) != bitsOf(referenceFor(B, K.S, In[I]))) {
         char Detail[96];
         std::snprintf(Detail, sizeof Detail, "input %a: got %a", In[I], Out[I]);
         return report(false, "vector loop == reference", K.Name, Detail);
@@ -178,62 +223,64 @@ void checkErrorBound(const char *Name, const std::function<float(float)> &Fast,
   report(Worst <= fastpow_max_abs_error(), "vs double pow, within bound", Name, Detail);
 }
 
-void checkIssueThreeKernels(const std::vector<float> &In) {
+void checkCallForms(const Build &B, const std::vector<float> &In) {
   // std::max(0.f, d): the fast path in [0, 1], libm's powf above 1.
-  uint32_t S473 = fastpow_exponent_to_fixed(47.3f);
   auto BelowOnly = [&](float D) {
     float C = D > 0.f ? D : 0.f;
-    return C <= 1.f ? fastpow_fixed(C, S473) : ::powf(C, 47.3f);
+    return C <= 1.f ? B.datapath(C, 47.3f) : ::powf(C, 47.3f);
   };
-  expectSameBits("guarded: reference in, libm out", "below_only", In, fast_below_only, BelowOnly);
-  expectSameBits("guarded: std::pow", "std_pow", In, fast_std_pow, BelowOnly);
-  checkErrorBound("below_only", fast_below_only, 47.3f);
+  expectSameBits("guarded: reference in, libm out", "below_only", In, B.BelowOnly, BelowOnly);
+  expectSameBits("guarded: std::pow", "std_pow", In, B.StdPow, BelowOnly);
+  checkErrorBound("below_only", B.BelowOnly, 47.3f);
 
-  // A run-time exponent: 8.16 at run time in [0, 256), libm's powf outside.
-  for (float S : {0.0f, 0.5f, 6.35f, 47.3f, 255.9f, 256.0f, 1000.0f, -1.0f, NAN}) {
+  // A run-time exponent: the fast path where it is in range, libm outside.
+  for (float S : {0.0f, 0.5f, 6.35f, 47.3f, 255.9f, 256.0f, 1000.0f, 1425.0f,
+                  1e6f, INFINITY, -1.0f, -0.0f, NAN}) {
     material M{0.5f, S};
     char Name[32];
     std::snprintf(Name, sizeof Name, "material %g", S);
     std::vector<float> Some(In.begin(), In.begin() + 1000000);
     expectSameBits("runtime exponent", Name, Some,
-                   [&](float D) { return fast_material(&M, D); },
+                   [&](float D) { return B.Material(&M, D); },
                    [&](float D) {
                      float C = fast_clamp(D);
-                     return S >= 0 && S < 256 ? fastpowf(C, S) : ::powf(C, S);
+                     return B.exponentInRange(S) ? B.datapath(C, S) : ::powf(C, S);
                    });
   }
   // The issue's case: std::pow(std::max(0.f, d), m->shininess).
-  for (float S : {0.0f, 6.35f, 47.3f, 255.9f, 256.0f, 1000.0f, -2.0f}) {
+  for (float S : {0.0f, 6.35f, 47.3f, 255.9f, 256.0f, 1000.0f, 1425.0f, -2.0f}) {
     material M{0.5f, S};
     char Name[32];
     std::snprintf(Name, sizeof Name, "std_material %g", S);
     std::vector<float> Some(In.begin(), In.begin() + 1000000);
     Some.insert(Some.end(), In.end() - 200000, In.end());
     expectSameBits("guarded: base and exponent", Name, Some,
-                   [&](float D) { return fast_std_material(&M, D); },
+                   [&](float D) { return B.StdMaterial(&M, D); },
                    [&](float D) {
                      float C = D > 0.f ? D : 0.f;
-                     bool Fast = C <= 1.f && S >= 0 && S < 256;
-                     return Fast ? fastpowf(C, S) : ::powf(C, S);
+                     bool Fast = C <= 1.f && B.exponentInRange(S);
+                     return Fast ? B.datapath(C, S) : ::powf(C, S);
                    });
   }
   // pow(0, 0) = 1 through the run-time path too.
   material Zero{0.5f, 0.0f};
-  report(fast_material(&Zero, 0.0f) == 1.0f, "runtime exponent 0, base 0", "material", "");
+  report(B.Material(&Zero, 0.0f) == 1.0f, "runtime exponent 0, base 0", "material", "");
 
-  // double pow, computed in single precision.
+  // double pow, computed in single precision (always the paper's core).
   expectSameBits("double: reference", "dbl", In,
-                 [](float D) { return float(fast_dbl(D)); },
+                 [&](float D) { return float(B.Dbl(D)); },
                  [](float D) {
                    double C = std::fmax(std::fmin(double(D), 1.0), 0.0);
                    return float(fastpow_f64(C, 47.3));
                  });
-  checkErrorBound("dbl", [](float D) { return float(fast_dbl(D)); }, 47.3f);
+  checkErrorBound("dbl", [&](float D) { return float(B.Dbl(D)); }, 47.3f);
 
-  // __builtin_powif(x, 100): the datapath with 100 in 8.16.
-  expectSameBits("powi: reference", "powi100", In, fast_powi100,
-                 [](float D) { return fastpow_fixed(fast_clamp(D), 100u << 16); });
+  // __builtin_powif(x, 1000): the datapath (the chain would be too long).
+  expectSameBits("powi: reference", "powi1000", In, B.Powi1000,
+                 [&](float D) { return B.datapath(fast_clamp(D), 1000.0f); });
+}
 
+void checkTotal(const std::vector<float> &In) {
   // The total policy: the reference's bits for every input.
   expectSameBits("total: reference", "total_any", In, fast_total_any,
                  [](float D) { return fastpowf_total(D, 6.35f); });
@@ -266,15 +313,21 @@ void checkErrno() {
 
 int main() {
   std::vector<float> In = chosenInputs();
-  for (const ConstantKernel &K : Kernels) {
-    checkConstantKernel(K, In);
-    if (K.S != 0)
-      checkErrorBound(K.Name, K.Fast, K.S);
+  for (const Build &B : {fmulBuild(), paperBuild()}) {
+    std::printf("-- -fast-specular-variant=%s\n", B.Variant);
+    for (const ConstantKernel &K : B.Kernels) {
+      checkConstantKernel(B, K, In);
+      if (K.S != 0)
+        checkErrorBound(K.Name, K.Fast, K.S);
+    }
+    for (const ConstantKernel &K : B.Kernels)
+      if (K.S == 6.35f || K.S == 60.0f || K.S == 0.5f || K.S == 1000.0f)
+        checkRowExhaustive(B, K);
+    checkCallForms(B, In);
   }
-  for (const ConstantKernel &K : Kernels)
-    if (K.S == 6.35f || K.S == 60.0f || K.S == 0.5f || K.S == 1000.0f)
-      checkRowExhaustive(K);
-  checkIssueThreeKernels(In);
+  expectSameBits("without flag == libm powf", "std_pow", In, libm_std_pow,
+                 [](float D) { return ::powf(D > 0.f ? D : 0.f, 47.3f); });
+  checkTotal(In);
   checkErrno();
   std::printf("exec: %u passed, %u failed\n", Passed, Failed);
   return Failed ? 1 : 0;

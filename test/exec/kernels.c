@@ -39,4 +39,4 @@ float KERNEL(material)(const struct material *m, float d) {
 double KERNEL(dbl)(double d) { return pow(fmax(fmin(d, 1.0), 0.0), 47.3); }
 
 /* -ffast-math's form of an integer exponent. */
-float KERNEL(powi100)(float d) { return __builtin_powif(CLAMP01(d), 100); }
+float KERNEL(powi1000)(float d) { return __builtin_powif(CLAMP01(d), 1000); }

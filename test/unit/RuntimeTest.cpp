@@ -64,6 +64,21 @@ TEST(Datapath, LogSegmentsAreEquation6) {
   }
 }
 
+// The emitted form takes the largest of the three lines; the paper picks
+// the line by the fraction's two MSBs. Equal for every fraction, for each
+// set of constants the datapath uses (float log, double log, 2^eta).
+TEST(Datapath, MaxOfLinesIsTheSegmentSelect) {
+  ScalarOps O;
+  const uint32_t Constants[][3] = {{k::LogK0, k::LogK1, k::LogK2},
+                                   {0, k::LogK1 - k::LogK0, k::LogK2 - k::LogK0},
+                                   {k::ExpK0, k::ExpK1, k::ExpK2}};
+  for (const auto &K : Constants)
+    for (uint32_t Frac = 0; Frac < (1u << 23); ++Frac)
+      ASSERT_EQ(threeSegments(O, 0, Frac, K[0], K[1], K[2]),
+                threeSegmentsBySelect(O, 0, Frac, K[0], K[1], K[2]))
+          << "frac " << Frac << " constants " << K[0];
+}
+
 TEST(Datapath, LogSegmentBoundaries) {
   ScalarOps O;
   // -log2 at x = 0.25, 0.75 from both sides (N = -1): Eq. 3 is continuous.

@@ -3,6 +3,7 @@
 #include "fastpow/Chain.h"
 #include "fastpow/Datapath.h"
 #include "fastpow/FloatBits.h"
+#include "fastpow/ScalarOps.h"
 #include "fastpow/fastpow.h"
 
 #include <gtest/gtest.h>
@@ -148,6 +149,61 @@ TEST(Chain, CostModel) {
   EXPECT_EQ(chainMultiplies(8), 3u);
   EXPECT_EQ(chainMultiplies(40), 6u);
   EXPECT_EQ(chainMultiplies(63), 10u);
+}
+
+TEST(Fmul, ErrorForEveryExponentRange) {
+  // One bound from tiny s to far beyond the 8.16 register.
+  for (float S : {0.01f, 0.5f, 4.2f, 6.35f, 60.0f, 255.99998f, 256.0f, 1425.0f,
+                  65535.0f, 1e6f, 1e30f})
+    EXPECT_LE(maxErrorOverFloats(fastpowf_fmul, S, 101), fastpow_max_abs_error())
+        << "s = " << S;
+}
+
+TEST(Fmul, MonotonicInTheBase) {
+  for (float S : {0.3f, 6.35f, 1425.0f}) {
+    uint32_t Prev = 0;
+    for (uint32_t B = 0; B <= k::OneBits; ++B) {
+      uint32_t R = fastpow_fmul_bits(B, S);
+      ASSERT_GE(R, Prev) << "s = " << S << ", base bits " << std::hex << B;
+      Prev = R;
+    }
+  }
+}
+
+TEST(Fmul, ExactCases) {
+  for (float X : {0.0f, -0.0f, 1e-45f, 0.25f, 0.999f, 1.0f}) {
+    EXPECT_EQ(fastpowf_fmul(X, 0.0f), 1.0f) << X;          // pow(x, 0) = 1
+    EXPECT_EQ(fastpowf_fmul(1.0f, X + 1.0f), 1.0f) << X;   // pow(1, s) = 1
+  }
+  for (float S : {1e-3f, 1.0f, 6.35f, 1425.0f, INFINITY})
+    EXPECT_EQ(bitsOf(fastpowf_fmul(0.0f, S)), 0u) << S;    // pow(0, s > 0) = +0
+  EXPECT_EQ(fastpowf_fmul(0.5f, INFINITY), 0.0f);
+  EXPECT_EQ(fastpowf_fmul(1.0f, INFINITY), 1.0f);
+  // Agrees with the wide core's log where both apply, to the rounding of
+  // the float product.
+  EXPECT_NEAR(fastpowf_fmul(0.76f, 1000.0f), fastpowf_wide(0.76f, 1000.0f), 1e-30);
+}
+
+// A constant s >= 1 lets the emitted code drop the subnormal renormalization
+// and the x == 0 case: for every zero and subnormal base the reduced
+// sequence returns the full one's bits (+0), on every core.
+TEST(Facts, ExponentAtLeastOneSettlesZeroAndSubnormalBases) {
+  ScalarOps O;
+  SiteFacts Reduced;
+  Reduced.BaseMayBeSubnormal = false;
+  Reduced.BaseMayBeZero = false;
+  for (uint32_t Sign : {0u, 0x80000000u})
+    for (uint32_t M = 0; M < k::MinNormalBits; ++M) {
+      uint32_t X = Sign | M;
+      for (uint32_t S16 : {1u << 16, (1u << 16) + 1, 3u << 16, PaperCore.FixedMax}) {
+        ASSERT_EQ(fastpowBits(O, X, S16, Reduced), fastpowBits(O, X, S16)) << M;
+        ASSERT_EQ(fastpowBits(O, X, S16, Reduced, WideCore),
+                  fastpowBits(O, X, S16, SiteFacts(), WideCore)) << M;
+      }
+      for (float S : {1.0f, 1.0000001f, 6.35f, 1425.0f, INFINITY})
+        ASSERT_EQ(fastpowFmulBits(O, X, S, Reduced), fastpowFmulBits(O, X, S)) << M;
+      ASSERT_EQ(fastpowFmulBits(O, X, 1.0f), 0u) << M;
+    }
 }
 
 } // namespace

@@ -1,41 +1,41 @@
+; (The paper's core, variant=paper: fmul.ll has the default core's forms.)
 ; Every clamp idiom that proves the base in [0, 1] is replaced by the
 ; integer sequence, whatever the operand order.
-; RUN: %fastpow-opt -passes=fastpow -S %s | FileCheck %s
+; RUN: %fastpow-opt -passes='fastpow<variant=paper>' -S %s | FileCheck %s
 
 ; 6.35f = 0x4019666660000000; in 8.16 it is 416154.
 
 ; CHECK-LABEL: @min_then_max(
 ; CHECK:       %fastpow.x = bitcast float %c to i32
 ; CHECK-NEXT:  %fastpow.mag = and i32 %fastpow.x, 2147483647
-; Subnormals are renormalized through sitofp; their -log2 gains 149.
-; CHECK-NEXT:  %[[SUB:.*]] = icmp ult i32 %fastpow.mag, 8388608
-; CHECK:       %fastpow.normal = select i1 %[[SUB]]
-; CHECK-NEXT:  select i1 %[[SUB]], i32 1249902592, i32 0
-; CHECK-NEXT:  %fastpow.frac = and i32 %fastpow.normal, 8388607
-; Eq. 6: segments by the fraction's two MSBs; 7F.0, 7E.F, 7E.C in 8.23.
-; CHECK:       lshr i32 %fastpow.frac, 2
-; CHECK-NEXT:  icmp ult i32 %fastpow.frac, 2097152
-; CHECK-NEXT:  icmp ult i32 6291455, %fastpow.frac
-; CHECK:       select i1 %{{.*}}, i32 1063256064, i32 1064828928
-; CHECK-NEXT:  select i1 %{{.*}}, i32 1065353216, i32 %{{.*}}
-; CHECK:       %fastpow.neglog = add i32
+; With s >= 1 a zero or subnormal base underflows by itself: no
+; renormalization, no x == 0 case (specialization.ll has them, for s < 1).
+; CHECK-NEXT:  %fastpow.frac = and i32 %fastpow.mag, 8388607
+; Eq. 6 as the largest of its lines 7F.0 - q, 7E.F, 7E.C + q (8.23).
+; CHECK-NEXT:  %[[NEG:.*]] = sub i32 0, %fastpow.mag
+; CHECK-NEXT:  %[[Q:.*]] = lshr i32 %fastpow.frac, 2
+; CHECK-NEXT:  %[[FALL:.*]] = sub i32 1065353216, %[[Q]]
+; CHECK-NEXT:  %[[TWO:.*]] = call i32 @llvm.smax.i32(i32 %[[FALL]], i32 1064828928)
+; CHECK-NEXT:  %[[RISE:.*]] = add i32 %[[Q]], 1063256064
+; CHECK-NEXT:  %[[OFF:.*]] = call i32 @llvm.smax.i32(i32 %[[TWO]], i32 %[[RISE]])
+; CHECK-NEXT:  %fastpow.neglog = add i32 %[[NEG]], %[[OFF]]
 ; The 24x24 multiply by 6.35 in 8.16, and the underflow test n >= 126.
 ; CHECK-NEXT:  %[[LOG16:.*]] = lshr i32 %fastpow.neglog, 7
 ; CHECK-NEXT:  %[[WIDE:.*]] = zext i32 %[[LOG16]] to i64
 ; CHECK-NEXT:  %fastpow.product = mul nuw i64 %[[WIDE]], 416154
 ; CHECK-NEXT:  %[[UNDER:.*]] = icmp ult i64 541165879295, %fastpow.product
 ; CHECK-NEXT:  lshr i64 %fastpow.product, 9
-; Eq. 9 on eta = ~y; constants 0, 0.9375 - 1, 0.75 - 1.
+; Eq. 9 on eta = ~y, the largest of eta - q, eta - 0.0625, eta + q - 0.25.
 ; CHECK:       %fastpow.eta = sub i32 8388607, %{{.*}}
-; CHECK:       select i1 %{{.*}}, i32 -2097152, i32 -524288
-; CHECK:       %fastpow.mantissa = add i32
+; CHECK:       call i32 @llvm.smax.i32(i32 %{{.*}}, i32 -524288)
+; CHECK-NEXT:  add i32 %{{.*}}, -2097152
+; CHECK-NEXT:  call i32 @llvm.smax.i32(
+; CHECK-NEXT:  %fastpow.mantissa = add i32 %fastpow.eta,
 ; CHECK:       sub i32 1056964608, %{{.*}}
 ; CHECK:       select i1 %[[UNDER]], i32 0, i32
-; Saturation: x == 1 gives 1, x == +-0 gives 0 (s is a nonzero constant).
+; Saturation: x == 1 gives 1 (s is a nonzero constant).
 ; CHECK-NEXT:  icmp eq i32 %fastpow.x, 1065353216
 ; CHECK-NEXT:  select i1 %{{.*}}, i32 1065353216, i32
-; CHECK-NEXT:  icmp eq i32 %fastpow.mag, 0
-; CHECK-NEXT:  select i1 %{{.*}}, i32 0, i32
 ; CHECK-NEXT:  %r = bitcast i32 %{{.*}} to float
 ; CHECK-NEXT:  ret float %r
 define float @min_then_max(float %x) {

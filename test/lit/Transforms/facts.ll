@@ -1,11 +1,12 @@
+; (The paper's core, variant=paper: fmul.ll has the default core's forms.)
 ; Each way the IR can prove the base in [0, 1], no guard needed.
-; RUN: %fastpow-opt -passes=fastpow -S %s | FileCheck %s
+; RUN: %fastpow-opt -passes='fastpow<variant=paper>' -S %s | FileCheck %s
 
 ; 1 - minnum(x, 1) for x >= 0 (a Fresnel-style term).
 ; CHECK-LABEL: @one_minus(
 ; CHECK-NOT:   fastpow.in.domain
 ; CHECK:       mul nuw i64
-; CHECK-NOT:   call
+; CHECK-NOT:   call {{.*}}pow
 define float @one_minus(float nofpclass(nan ninf nnorm nsub) %x) {
   %m = call float @llvm.minnum.f32(float %x, float 1.0)
   %c = fsub float 1.0, %m

@@ -6,15 +6,22 @@
 ; RUN: FileCheck --check-prefix=REMARK %s < %t.remarks
 ; A second run leaves the cold call alone: one guard, one call.
 ; RUN: %fastpow-opt -passes='fastpow,fastpow' -S %s | FileCheck %s --check-prefix=TWICE
+; The paper's 8.16 core checks a run-time exponent against 256 too.
+; RUN: %fastpow-opt -passes='fastpow<variant=paper>' -pass-remarks=fastpow -S %s 2>%t.paper | FileCheck %s --check-prefix=PAPER
+; RUN: FileCheck --check-prefix=PAPER-REMARK %s < %t.paper
 
 ; Clamped from below only (std::max(0.f, d)): only x <= 1 is checked.
-; REMARK: remark: <unknown>:0:0: replaced 'powf' (lowering guarded-inline-integer, exponent 47.3 = 0x2f4ccd in 8.16, max abs error 0.0197; guarded by x <= 1; the original call otherwise; left out: exponent conversion, s == 0 case)
+; With s >= 1, zero and subnormal bases underflow without their own cases.
+; REMARK: remark: <unknown>:0:0: replaced 'powf' (lowering guarded-inline-fmul, exponent 47.3, max abs error 0.0197; guarded by x <= 1; the original call otherwise; left out: subnormal renormalization, x == 0 case, s == 0 case)
+; PAPER-REMARK: remark: <unknown>:0:0: replaced 'powf' (lowering guarded-inline-integer, exponent 47.3 = 0x2f4ccd in 8.16, max abs error 0.0197; guarded by x <= 1; the original call otherwise; left out: exponent conversion, subnormal renormalization, x == 0 case, s == 0 case)
 ; CHECK-LABEL: @below_only(
 ; CHECK-NOT:   icmp sgt
 ; CHECK:       %fastpow.in.domain = fcmp ole float %c, 1.000000e+00
 ; CHECK-NEXT:  br i1 %fastpow.in.domain, label %fastpow.fast, label %fastpow.libcall, !prof ![[LIKELY:[0-9]+]]
 ; CHECK:       fastpow.fast:
-; CHECK:       mul nuw i64 %{{.*}}, 3099853
+; CHECK:       %fastpow.product = fmul float %{{.*}}, 0x4047A66660000000
+; PAPER-LABEL: @below_only(
+; PAPER:       mul nuw i64 %{{.*}}, 3099853
 ; CHECK:       fastpow.libcall:
 ; CHECK-NEXT:  %[[COLD:.*]] = call float @powf(float %c, float 0x4047A66660000000), !fastpow.cold
 ; CHECK:       fastpow.join:
@@ -57,7 +64,7 @@ define float @nan_only(float %x) {
 ; ... unless the call's nnan says NaN cannot reach it.
 ; CHECK-LABEL: @nan_only_nnan(
 ; CHECK-NOT:   fastpow.in.domain
-; CHECK-NOT:   call
+; CHECK-NOT:   call {{.*}}pow
 ; CHECK:       ret float
 define float @nan_only_nnan(float %x) {
   %neg = fcmp olt float %x, 0.0
@@ -68,22 +75,33 @@ define float @nan_only_nnan(float %x) {
   ret float %r
 }
 
-; A run-time exponent (a material's shininess): range-checked, converted to
-; 8.16 in the fast path; the base is proven, so it is not checked.
-; REMARK: replaced 'powf' (lowering guarded-inline-integer, run-time exponent converted to 8.16, max abs error 0.0197; guarded by 0 <= s < 256; the original call otherwise)
+; A run-time exponent (a material's shininess): the fmul core takes every
+; s >= 0 as it is; the base is proven, so it is not checked.
+; REMARK: replaced 'powf' (lowering guarded-inline-fmul, run-time exponent, multiplied in float, max abs error 0.0197; guarded by s >= 0; the original call otherwise)
 ; CHECK-LABEL: @runtime_exponent(
 ; CHECK-NOT:   fcmp {{.*}} %c
-; CHECK:       %[[SLO:.*]] = fcmp oge float %s, 0.000000e+00
-; CHECK-NEXT:  %[[SHI:.*]] = fcmp olt float %s, 2.560000e+02
-; CHECK-NEXT:  %fastpow.in.domain = and i1 %[[SLO]], %[[SHI]]
+; CHECK:       %fastpow.in.domain = fcmp oge float %s, 0.000000e+00
+; CHECK-NEXT:  br i1 %fastpow.in.domain
 ; CHECK:       fastpow.fast:
-; CHECK:       bitcast float %s to i32
-; CHECK:       %fastpow.s16 = select
-; CHECK:       mul nuw i64 %{{.*}}, %{{.*}}
+; CHECK:       %fastpow.product = fmul float %{{.*}}, %s
 ; The exponent may be 0 at run time: pow(x, 0) = 1 is kept.
-; CHECK:       icmp eq i32 %fastpow.s16, 0
+; CHECK:       fcmp oeq float %s, 0.000000e+00
 ; CHECK:       fastpow.libcall:
 ; CHECK-NEXT:  call float @powf(float %c, float %s), !fastpow.cold
+; The paper's core: range-checked, converted to 8.16 in the fast path.
+; PAPER-REMARK: replaced 'powf' (lowering guarded-inline-integer, run-time exponent converted to 8.16, max abs error 0.0197; guarded by 0 <= s < 256; the original call otherwise)
+; PAPER-LABEL: @runtime_exponent(
+; PAPER-NOT:   fcmp {{.*}} %c
+; PAPER:       %[[SLO:.*]] = fcmp oge float %s, 0.000000e+00
+; PAPER-NEXT:  %[[SHI:.*]] = fcmp olt float %s, 2.560000e+02
+; PAPER-NEXT:  %fastpow.in.domain = and i1 %[[SLO]], %[[SHI]]
+; PAPER:       fastpow.fast:
+; PAPER:       bitcast float %s to i32
+; PAPER:       %fastpow.s16 = select
+; PAPER:       mul nuw i64 %{{.*}}, %{{.*}}
+; PAPER:       icmp eq i32 %fastpow.s16, 0
+; PAPER:       fastpow.libcall:
+; PAPER-NEXT:  call float @powf(float %c, float %s), !fastpow.cold
 %struct.material = type { float, float }
 define float @runtime_exponent(float %x, ptr %m) {
   %lo = call float @llvm.minnum.f32(float %x, float 1.0)
@@ -107,7 +125,7 @@ define <4 x float> @vector(<4 x float> %x) {
 }
 
 ; In a loop the remark says what to write instead.
-; REMARK: replaced 'powf' (lowering guarded-inline-integer, exponent 6.35 = 0x06599a in 8.16, max abs error 0.0197; guarded by x <= 1; the original call otherwise; left out: exponent conversion, s == 0 case). In a loop the guard's cold call keeps the loop vectorizer away: clamp the base with fminf(x, 1.0f) (and make the exponent a constant), or use -fast-specular-policy=total
+; REMARK: replaced 'powf' (lowering guarded-inline-fmul, exponent 6.35, max abs error 0.0197; guarded by x <= 1; the original call otherwise; left out: subnormal renormalization, x == 0 case, s == 0 case). In a loop the guard's cold call keeps the loop vectorizer away: clamp the base with fminf(x, 1.0f) (and make the exponent a constant), or use -fast-specular-policy=total
 define void @loop(ptr %out, ptr %in, i64 %n) {
 entry:
   br label %body

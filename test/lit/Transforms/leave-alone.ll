@@ -1,6 +1,6 @@
 ; Calls the pass must not touch, under any policy, stay bit for bit as they
 ; were, and each gets a missed remark that says why.
-; RUN: %fastpow-opt -passes='fastpow<policy=guard>' -pass-remarks-missed=fastpow -S %s 2>%t.remarks | FileCheck %s
+; RUN: %fastpow-opt -passes='fastpow<policy=guard;variant=paper>' -pass-remarks-missed=fastpow -S %s 2>%t.remarks | FileCheck %s
 ; RUN: FileCheck --check-prefix=REMARK %s < %t.remarks
 
 ; Negative, huge and NaN exponents need policy=total.

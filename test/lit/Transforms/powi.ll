@@ -1,10 +1,11 @@
+; (The paper's core, variant=paper: fmul.ll has the default core's forms.)
 ; llvm.powi: constant exponents beyond a short chain take the datapath with
 ; n << 16; run-time ones are range-checked (unsigned n < 256).
-; RUN: %fastpow-opt -passes=fastpow -S %s | FileCheck %s
+; RUN: %fastpow-opt -passes='fastpow<variant=paper>' -S %s | FileCheck %s
 
 ; CHECK-LABEL: @const100(
 ; CHECK:       mul nuw i64 %{{.*}}, 6553600
-; CHECK-NOT:   call
+; CHECK-NOT:   call {{.*}}pow
 define float @const100(float %x) {
   %lo = call float @llvm.minnum.f32(float %x, float 1.0)
   %c = call float @llvm.maxnum.f32(float %lo, float 0.0)

@@ -1,17 +1,20 @@
-; The transformed-call remark names the lowering, the 8.16 exponent and the
-; error bound; it is also available as YAML for tools.
+; The transformed-call remark names the lowering, the exponent (with its
+; 8.16 register value on the paper's core) and the error bound; it is also
+; available as YAML for tools.
 ; RUN: %fastpow-opt -passes=fastpow -pass-remarks=fastpow -disable-output %s 2>&1 | FileCheck %s
 ; RUN: %fastpow-opt -passes=fastpow -pass-remarks-output=%t.yaml -disable-output %s
 ; RUN: FileCheck --check-prefix=YAML %s < %t.yaml
+; RUN: %fastpow-opt -passes='fastpow<variant=paper>' -pass-remarks=fastpow -disable-output %s 2>&1 | FileCheck %s --check-prefix=PAPER
 
-; CHECK: remark: shade.c:3:10: replaced 'powf' (lowering inline-integer, exponent 6.35 = 0x06599a in 8.16, max abs error 0.0197; left out: range guard, exponent conversion, s == 0 case)
+; CHECK: remark: shade.c:3:10: replaced 'powf' (lowering inline-fmul, exponent 6.35, max abs error 0.0197; left out: range guard, subnormal renormalization, x == 0 case, s == 0 case)
+; PAPER: remark: shade.c:3:10: replaced 'powf' (lowering inline-integer, exponent 6.35 = 0x06599a in 8.16, max abs error 0.0197; left out: range guard, exponent conversion, subnormal renormalization, x == 0 case, s == 0 case)
 
 ; YAML:      --- !Passed
 ; YAML-NEXT: Pass:            fastpow
 ; YAML-NEXT: Name:            Transformed
 ; YAML:      Function:        shade
-; YAML:      - Lowering:        inline-integer
-; YAML:      - ExponentKind:    'exponent 6.35 = 0x06599a in 8.16'
+; YAML:      - Lowering:        inline-fmul
+; YAML:      - ExponentKind:    exponent 6.35
 ; YAML:      - MaxAbsError:     '0.0197'
 
 define float @shade(float %x) !dbg !5 {

@@ -1,5 +1,6 @@
+; (The paper's core, variant=paper: fmul.ll has the default core's forms.)
 ; Checks the call site already settles are left out of the sequence.
-; RUN: %fastpow-opt -passes=fastpow -S %s | FileCheck %s
+; RUN: %fastpow-opt -passes='fastpow<variant=paper>' -S %s | FileCheck %s
 
 ; The base is in [0.25, 0.5]: no subnormal renormalization, and neither the
 ; x == 0 nor the x == 1 check.
@@ -16,7 +17,7 @@ define float @interior_base(float %x) {
   ret float %r
 }
 
-; [0, 1] needs all three.
+; [0, 1] with s < 1 needs all three.
 ; CHECK-LABEL: @full_range(
 ; CHECK:       %[[MAG:.*]] = and i32 %{{.*}}, 2147483647
 ; CHECK:       %[[SUB:.*]] = icmp ult i32 %[[MAG]], 8388608
@@ -29,7 +30,22 @@ define float @interior_base(float %x) {
 define float @full_range(float %x) {
   %lo = call float @llvm.maxnum.f32(float %x, float 0.0)
   %c = call float @llvm.minnum.f32(float %lo, float 1.0)
-  %r = call float @llvm.pow.f32(float %c, float 1.050000e+01)
+  %r = call float @llvm.pow.f32(float %c, float 5.000000e-01)
+  ret float %r
+}
+
+; With s >= 1 (1 in 8.16 and up), s * -log2 of a zero or subnormal base's
+; raw bits is already >= 126: the sequence underflows to +0 without the
+; renormalization and the x == 0 case (RuntimeTest proves it bit for bit).
+; CHECK-LABEL: @exponent_at_least_one(
+; CHECK-NOT:   sitofp
+; CHECK:       icmp eq i32 %{{.*}}, 1065353216
+; CHECK-NOT:   icmp eq i32 %{{.*}}, 0
+; CHECK:       ret float
+define float @exponent_at_least_one(float %x) {
+  %lo = call float @llvm.maxnum.f32(float %x, float 0.0)
+  %c = call float @llvm.minnum.f32(float %lo, float 1.0)
+  %r = call float @llvm.pow.f32(float %c, float 1.500000e+00)
   ret float %r
 }
 
@@ -52,6 +68,6 @@ define float @exponent_zero(float %x) {
 define float @no_subnormals(float nofpclass(sub) %x) {
   %lo = call float @llvm.maxnum.f32(float %x, float 0.0)
   %c = call float @llvm.minnum.f32(float %lo, float 1.0)
-  %r = call float @llvm.pow.f32(float %c, float 1.050000e+01)
+  %r = call float @llvm.pow.f32(float %c, float 5.000000e-01)
   ret float %r
 }

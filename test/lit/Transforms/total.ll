@@ -35,7 +35,7 @@ define float @positive(float %x) {
 ; Proven in [0, 1]: the plain datapath, total or not.
 ; CHECK-LABEL: @proven(
 ; CHECK-NOT:   fdiv
-; CHECK:       mul nuw i64 %{{.*}}, 416154
+; CHECK:       %fastpow.product = fmul float %{{.*}}, 0x4019666660000000
 define float @proven(float %x) {
   %lo = call float @llvm.minnum.f32(float %x, float 1.0)
   %c = call float @llvm.maxnum.f32(float %lo, float 0.0)

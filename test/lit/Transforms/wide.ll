@@ -1,6 +1,7 @@
+; (The paper's core, variant=paper: fmul.ll has the default core's forms.)
 ; Exponents from 256 to 65536 (mirror-like materials) take the wide core: the
 ; full 8.23 log times s in 16.16, shifted by 16.
-; RUN: %fastpow-opt -passes=fastpow -pass-remarks=fastpow -S %s 2>%t.remarks | FileCheck %s
+; RUN: %fastpow-opt -passes='fastpow<variant=paper>' -pass-remarks=fastpow -S %s 2>%t.remarks | FileCheck %s
 ; RUN: FileCheck --check-prefix=REMARK %s < %t.remarks
 
 ; REMARK: replaced 'powf' (lowering inline-integer-wide, exponent 1000.5 = 0x03e88000 in 16.16, max abs error 0.0197

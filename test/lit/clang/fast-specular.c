@@ -9,12 +9,12 @@
 
 // FAST-LABEL: @spec(
 // FAST-NOT:   call {{.*}}@powf
-// FAST:       mul {{.*}}i64 %{{.*}}, 416154
+// FAST:       fmul float %{{.*}}, 0x4019666660000000
 // FAST-NOT:   call {{.*}}@powf
 // FAST:       ret float
 // OFF-LABEL:  @spec(
 // OFF:        call float @powf(
-// REMARK:     fast-specular.c:[[@LINE+3]]:10: remark: replaced 'powf' (lowering inline-integer
+// REMARK:     fast-specular.c:[[@LINE+3]]:10: remark: replaced 'powf' (lowering inline-fmul
 // O0:         fast-specular.c:[[@LINE+2]]:10: remark: left 'powf' alone: the function is optnone
 float spec(float d) {
   return powf(fmaxf(fminf(d, 1.f), 0.f), 6.35f);
@@ -26,7 +26,7 @@ float spec(float d) {
 // FAST:       fcmp ole float %{{.*}}, 1.000000e+00
 // FAST:       and i32 %{{.*}}, 8388607
 // FAST:       call float @powf(float noundef %{{.*}}, float noundef 0x4019666660000000){{.*}}!fastpow.cold
-// REMARK:     fast-specular.c:[[@LINE+2]]:10: remark: replaced 'powf' (lowering guarded-inline-integer, exponent 6.35 = 0x06599a in 8.16, max abs error 0.0197; guarded by x >= 0, x <= 1; the original call otherwise
+// REMARK:     fast-specular.c:[[@LINE+2]]:10: remark: replaced 'powf' (lowering guarded-inline-fmul, exponent 6.35, max abs error 0.0197; guarded by x >= 0, x <= 1; the original call otherwise
 float raw(float d) {
   return powf(d, 6.35f);
 }

@@ -11,18 +11,18 @@ struct Material {
 };
 
 // The remark points into the wrapper (the call's own, inlined location).
-// CHECK: cmath:{{[0-9]+}}:{{[0-9]+}}: remark: replaced 'powf' (lowering guarded-inline-integer, exponent 47.3 = 0x2f4ccd in 8.16, max abs error 0.0197; guarded by x <= 1; the original call otherwise
+// CHECK: cmath:{{[0-9]+}}:{{[0-9]+}}: remark: replaced 'powf' (lowering guarded-inline-fmul, exponent 47.3, max abs error 0.0197; guarded by x <= 1; the original call otherwise
 float specular(float d) {
   return std::pow(std::max(0.f, d), 47.3f);
 }
 
-// CHECK: cmath:{{[0-9]+}}:{{[0-9]+}}: remark: replaced 'powf' (lowering guarded-inline-integer, run-time exponent converted to 8.16, max abs error 0.0197; guarded by x <= 1, 0 <= s < 256; the original call otherwise)
+// CHECK: cmath:{{[0-9]+}}:{{[0-9]+}}: remark: replaced 'powf' (lowering guarded-inline-fmul, run-time exponent, multiplied in float, max abs error 0.0197; guarded by x <= 1, s >= 0; the original call otherwise)
 float material(const Material &M, float d) {
   return std::pow(std::max(0.f, d), M.Shininess);
 }
 
 // Under -ffast-math (nnan, no errno) the clamp alone suffices for NaN.
-// FASTMATH: remark: replaced 'llvm.pow.f32' (lowering guarded-inline-integer, exponent 47.3
+// FASTMATH: remark: replaced 'llvm.pow.f32' (lowering guarded-inline-fmul, exponent 47.3
 float specular_fast(float d) {
   return std::pow(std::max(0.f, d), 47.3f);
 }

@@ -10,7 +10,9 @@ static inline float clamp01(float x) { return fminf(fmaxf(x, 0.f), 1.f); }
 // VEC: remark: vectorized loop
 // CHECK-LABEL: @shade_row(
 // CHECK-NOT:   call {{.*}}@powf
-// CHECK:       mul {{.*}}<4 x i64> %{{.*}}, {{splat \(i64 416154\)|<i64 416154, i64 416154, i64 416154, i64 416154>}}
+// No 64-bit multiply: the product is formed in float, four lanes at once.
+// CHECK-NOT:   mul {{.*}}i64
+// CHECK:       fmul <4 x float> %{{.*}}, {{splat \(float 0x4019666660000000\)|<float 0x4019666660000000, float 0x4019666660000000, float 0x4019666660000000, float 0x4019666660000000>}}
 // CHECK-NOT:   call {{.*}}@powf
 // CHECK:       ret void
 void shade_row(float *restrict out, const float *restrict in, int n) {

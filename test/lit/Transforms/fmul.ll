@@ -1,0 +1,73 @@
+; The default fmul core: the 8.23 log in float times s, clamped to 126 * 2^23
+; and truncated to 16.23; every s >= 0 is in range, so a run-time exponent
+; needs only s >= 0 and constants above 256 need no wide core.
+; RUN: %fastpow-opt -passes=fastpow -pass-remarks=fastpow -pass-remarks-missed=fastpow -S %s 2>%t.remarks | FileCheck %s
+; RUN: FileCheck --check-prefix=REMARK %s < %t.remarks
+
+; REMARK: replaced 'llvm.pow.f32' (lowering inline-fmul, exponent 1425, max abs error 0.0197; left out: range guard, subnormal renormalization, x == 0 case, s == 0 case)
+; CHECK-LABEL: @mirror(
+; CHECK-NOT:   mul {{.*}}i64
+; CHECK:       %[[LOG:.*]] = sitofp i32 %fastpow.neglog to float
+; CHECK-NEXT:  %fastpow.product = fmul float %[[LOG]], 1.425000e+03
+; CHECK-NEXT:  %[[BELOW:.*]] = fcmp olt float %fastpow.product, 0x41CF800000000000
+; CHECK-NEXT:  %[[CLAMPED:.*]] = select i1 %[[BELOW]], float %fastpow.product, float 0x41CF800000000000
+; CHECK-NEXT:  %fastpow.t = fptosi float %[[CLAMPED]] to i32
+; CHECK-NEXT:  %[[UNDER:.*]] = icmp ult i32 1056964607, %fastpow.t
+; CHECK:       select i1 %[[UNDER]], i32 0,
+define float @mirror(float %x) {
+  %lo = call float @llvm.maxnum.f32(float %x, float 0.0)
+  %c = call float @llvm.minnum.f32(float %lo, float 1.0)
+  %r = call float @llvm.pow.f32(float %c, float 1425.0)
+  ret float %r
+}
+
+; A run-time exponent is used as it is: s >= 0 (ordered, so not NaN) is the
+; whole check; s == 0 keeps its case.
+; REMARK: replaced 'powf' (lowering guarded-inline-fmul, run-time exponent, multiplied in float, max abs error 0.0197; guarded by s >= 0; the original call otherwise)
+; CHECK-LABEL: @runtime(
+; CHECK:       %fastpow.in.domain = fcmp oge float %s, 0.000000e+00
+; CHECK:       fastpow.fast:
+; CHECK-NOT:   lshr i32 %{{.*}}, 23
+; CHECK:       fmul float %{{.*}}, %s
+; CHECK:       fcmp oeq float %s, 0.000000e+00
+define float @runtime(float %x, float %s) {
+  %lo = call float @llvm.maxnum.f32(float %x, float 0.0)
+  %c = call float @llvm.minnum.f32(float %lo, float 1.0)
+  %r = call float @powf(float %c, float %s)
+  ret float %r
+}
+
+; powi: n >= 0, converted with sitofp and splatted for a vector base.
+; CHECK-LABEL: @powi_vector(
+; CHECK:       %fastpow.in.domain = icmp sge i32 %n, 0
+; CHECK:       %fastpow.s = sitofp i32 %n to float
+; CHECK:       insertelement <4 x float> poison, float %fastpow.s, i64 0
+; CHECK:       fmul <4 x float>
+define <4 x float> @powi_vector(<4 x float> %x, i32 %n) {
+  %lo = call <4 x float> @llvm.maxnum.v4f32(<4 x float> %x, <4 x float> zeroinitializer)
+  %c = call <4 x float> @llvm.minnum.v4f32(<4 x float> %lo, <4 x float> splat (float 1.0))
+  %r = call <4 x float> @llvm.powi.v4f32.i32(<4 x float> %c, i32 %n)
+  ret <4 x float> %r
+}
+
+; An infinite exponent is exact on this path: 0 below 1, 1 at 1.
+; CHECK-LABEL: @infinite(
+; CHECK:       fmul float %{{.*}}, 0x7FF0000000000000
+define float @infinite(float %x) {
+  %lo = call float @llvm.maxnum.f32(float %x, float 0.0)
+  %c = call float @llvm.minnum.f32(float %lo, float 1.0)
+  %r = call float @llvm.pow.f32(float %c, float 0x7FF0000000000000)
+  ret float %r
+}
+
+; REMARK: left 'llvm.pow.f32' alone: the exponent is not positive; policy=total takes it
+; CHECK-LABEL: @negative(
+; CHECK:       call float @llvm.pow.f32(float %c, float -2.500000e+00)
+define float @negative(float %x) {
+  %lo = call float @llvm.maxnum.f32(float %x, float 0.0)
+  %c = call float @llvm.minnum.f32(float %lo, float 1.0)
+  %r = call float @llvm.pow.f32(float %c, float -2.5)
+  ret float %r
+}
+
+declare float @powf(float, float)
