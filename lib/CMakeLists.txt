@@ -2,7 +2,9 @@
 # loads it, so it links no LLVM library itself.
 add_library(Fastpow MODULE
   BaseRange.cpp
+  ColdCalls.cpp
   FastpowPass.cpp
+  Finalize.cpp
   FunctionOptIn.cpp
   Lowering.cpp
   Options.cpp

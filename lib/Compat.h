@@ -76,6 +76,31 @@ inline void registerEarlySimplification(
 #endif
 }
 
+/// The optimizer's first and last extension points gained an LTO-phase
+/// argument in LLVM 20.
+using ModuleCallback =
+    std::function<void(llvm::ModulePassManager &, llvm::OptimizationLevel)>;
+
+inline void registerOptimizerEarly(llvm::PassBuilder &PB, ModuleCallback Callback) {
+#if LLVM_VERSION_MAJOR >= 20
+  PB.registerOptimizerEarlyEPCallback(
+      [Callback](llvm::ModulePassManager &MPM, llvm::OptimizationLevel Level,
+                 llvm::ThinOrFullLTOPhase) { Callback(MPM, Level); });
+#else
+  PB.registerOptimizerEarlyEPCallback(Callback);
+#endif
+}
+
+inline void registerOptimizerLast(llvm::PassBuilder &PB, ModuleCallback Callback) {
+#if LLVM_VERSION_MAJOR >= 20
+  PB.registerOptimizerLastEPCallback(
+      [Callback](llvm::ModulePassManager &MPM, llvm::OptimizationLevel Level,
+                 llvm::ThinOrFullLTOPhase) { Callback(MPM, Level); });
+#else
+  PB.registerOptimizerLastEPCallback(Callback);
+#endif
+}
+
 } // namespace compat
 } // namespace fastpow
 

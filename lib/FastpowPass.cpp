@@ -131,9 +131,9 @@ void reportTransformed(OptimizationRemarkEmitter &ORE, const PowCall &P,
       R << "; left out: " << ore::NV("LeftOut", join(Omitted, ", "));
     R << ")";
     if (Pl.guarded() && LI.getLoopFor(P.Call->getParent()))
-      R << ". In a loop the guard's cold call keeps the loop vectorizer away: "
-           "clamp the base with fminf(x, 1.0f) (and make the exponent a "
-           "constant), or use -fast-specular-policy=total";
+      R << ". In a loop the cold call stays vectorizable: a vectorized loop "
+           "checks each vector once and calls '"
+        << P.Name << "' only for the lanes outside the domain";
     return R;
   });
 }
@@ -187,7 +187,7 @@ PreservedAnalyses FastpowPass::run(Function &F, FunctionAnalysisManager &FAM) {
   bool ChangedCFG = false;
   for (auto &[P, Pl] : Lowerings) {
     ChangedCFG |= Pl.guarded();
-    lowerPow(P, Pl);
+    lowerPow(P, Pl, LI.getLoopFor(P.Call->getParent()) != nullptr);
   }
   bool Changed = !Lowerings.empty();
   if (!Changed)

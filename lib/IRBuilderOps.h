@@ -11,6 +11,8 @@
 #ifndef FASTPOW_IRBUILDEROPS_H
 #define FASTPOW_IRBUILDEROPS_H
 
+#include "Finalize.h"
+
 #include "llvm/IR/Constants.h"
 #include "llvm/IR/DerivedTypes.h"
 #include "llvm/IR/IRBuilder.h"
@@ -66,9 +68,12 @@ public:
   Wide lshrWide(Wide A, unsigned N) { return B.CreateLShr(A, N); }
   Bool ultWide(Wide A, Wide C) { return B.CreateICmpULT(A, C); }
   Word trunc(Wide A) { return B.CreateTrunc(A, WordTy); }
+  /// Names a landmark of the sequence and tags it for fastpow-finalize.
   llvm::Value *name(llvm::Value *V, const char *Name) {
-    if (llvm::isa<llvm::Instruction>(V))
-      V->setName(Name);
+    if (auto *I = llvm::dyn_cast<llvm::Instruction>(V)) {
+      I->setName(Name);
+      markEmitted(*I);
+    }
     return V;
   }
   Word intToFloatBits(Word A) {

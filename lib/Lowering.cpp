@@ -6,6 +6,7 @@
 //===----------------------------------------------------------------------===//
 
 #include "Lowering.h"
+#include "ColdCalls.h"
 #include "IRBuilderOps.h"
 
 #include "fastpow/Chain.h"
@@ -203,7 +204,7 @@ void markColdCall(CallInst &CI) {
 
 bool isColdCall(const CallInst &CI) { return CI.getMetadata(ColdCallKind); }
 
-void lowerPow(const PowCall &P, const Plan &Pl) {
+void lowerPow(const PowCall &P, const Plan &Pl, bool InLoop) {
   CallInst *CI = P.Call;
   // InstSimplify folds what the facts and a constant exponent settle (a
   // select on a known condition, x & ~0, ...); what is left unused after
@@ -214,9 +215,10 @@ void lowerPow(const PowCall &P, const Plan &Pl) {
       IRBuilderCallbackInserter([&](Instruction *I) { Emitted.push_back(I); }));
   B.SetInsertPoint(CI); // Every emitted instruction takes the call's location.
   auto DeleteUnused = make_scope_exit([&] {
-    for (Instruction *I : reverse(Emitted))
+    for (Instruction *I : reverse(Emitted)) {
       if (isInstructionTriviallyDead(I))
         I->eraseFromParent();
+    }
   });
 
   if (!Pl.guarded()) {
@@ -239,6 +241,8 @@ void lowerPow(const PowCall &P, const Plan &Pl) {
   ElseTerm->getParent()->setName("fastpow.libcall");
   CI->moveBefore(*ElseTerm->getParent(), ElseTerm->getIterator());
   markColdCall(*CI);
+  if (InLoop)
+    markWidenable(*CI);
 
   B.SetInsertPoint(ThenTerm);
   Value *Fast = emitFastPath(B, P, Pl);

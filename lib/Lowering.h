@@ -15,8 +15,9 @@ namespace fastpow {
 uint32_t exponentToFixed(const llvm::APFloat &S, uint32_t FixedMax);
 
 /// Replaces \p P's call as \p Pl says (splitting its block for a guard) and
-/// erases it, unless a guard keeps it on the cold path.
-void lowerPow(const PowCall &P, const Plan &Pl);
+/// erases it, unless a guard keeps it on the cold path. A cold call \p InLoop
+/// is marked for fastpow-widen-cold.
+void lowerPow(const PowCall &P, const Plan &Pl, bool InLoop);
 
 /// The cold path of a guard keeps the original call, marked so that later
 /// runs of the pass leave it be.

@@ -7,15 +7,20 @@
 //  - at the early-simplification point: after SROA and EarlyCSE have joined
 //    a clamp to the pow it feeds, before the first InstCombine rewrites
 //    pow(x, c) (into sqrt, powi, multiplies) or reshapes the clamps;
-//  - at the start of the vectorizer pipeline: after inlining has exposed
-//    clamps written in helper functions (and std::pow's wrapper), before the
-//    loop vectorizer, which then sees only straight-line code. Only this run
-//    guards (or applies the total form) and reports missed calls.
+//  - at the start of the optimizer (module) pipeline: after inlining has
+//    exposed clamps written in helper functions (and std::pow's wrapper),
+//    before the loop vectorizer, which then sees only straight-line code.
+//    Only this run guards (or applies the total form) and reports missed
+//    calls; fastpow-widen-cold then keeps a guard's cold call in a loop
+//    vectorizable (ColdCalls.h), and fastpow-finalize, at the optimizer's
+//    end, expands what the vectorizer made of it.
 // Without -fast-specular both runs only touch functions annotated "fastpow".
 //
 //===----------------------------------------------------------------------===//
 
+#include "ColdCalls.h"
 #include "Compat.h"
+#include "Finalize.h"
 #include "FastpowPass.h"
 #include "Options.h"
 
@@ -94,15 +99,30 @@ static void registerCallbacks(PassBuilder &PB) {
          ArrayRef<PassBuilder::PipelineElement>) {
         return parsePipelineElement(Name, FPM);
       });
+  PB.registerPipelineParsingCallback(
+      [](StringRef Name, ModulePassManager &MPM,
+         ArrayRef<PassBuilder::PipelineElement>) {
+        if (Name == "fastpow-widen-cold")
+          MPM.addPass(FastpowWidenColdPass());
+        else if (Name == "fastpow-finalize")
+          MPM.addPass(FastpowFinalizePass());
+        else
+          return false;
+        return true;
+      });
   compat::registerEarlySimplification(
       PB, [](ModulePassManager &MPM, OptimizationLevel) {
         MPM.addPass(createModuleToFunctionPassAdaptor(
             FastpowPass(pipelineOptions(/*Late=*/false))));
       });
-  PB.registerVectorizerStartEPCallback(
-      [](FunctionPassManager &FPM, OptimizationLevel) {
-        FPM.addPass(FastpowPass(pipelineOptions(/*Late=*/true)));
-      });
+  compat::registerOptimizerEarly(PB, [](ModulePassManager &MPM, OptimizationLevel) {
+    MPM.addPass(createModuleToFunctionPassAdaptor(
+        FastpowPass(pipelineOptions(/*Late=*/true))));
+    MPM.addPass(FastpowWidenColdPass());
+  });
+  compat::registerOptimizerLast(PB, [](ModulePassManager &MPM, OptimizationLevel) {
+    MPM.addPass(FastpowFinalizePass());
+  });
 }
 
 extern "C" LLVM_ATTRIBUTE_WEAK PassPluginLibraryInfo llvmGetPassPluginInfo() {

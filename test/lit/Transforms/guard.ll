@@ -124,8 +124,11 @@ define <4 x float> @vector(<4 x float> %x) {
   ret <4 x float> %r
 }
 
-; In a loop the remark says what to write instead.
-; REMARK: replaced 'powf' (lowering guarded-inline-fmul, exponent 6.35, max abs error 0.0197; guarded by x <= 1; the original call otherwise; left out: subnormal renormalization, x == 0 case, s == 0 case). In a loop the guard's cold call keeps the loop vectorizer away: clamp the base with fminf(x, 1.0f) (and make the exponent a constant), or use -fast-specular-policy=total
+; In a loop the cold call is marked for fastpow-widen-cold, which keeps it
+; vectorizable (widen-cold.ll), and the remark says so.
+; REMARK: replaced 'powf' (lowering guarded-inline-fmul, exponent 6.35, max abs error 0.0197; guarded by x <= 1; the original call otherwise; left out: subnormal renormalization, x == 0 case, s == 0 case). In a loop the cold call stays vectorizable: a vectorized loop checks each vector once and calls 'powf' only for the lanes outside the domain
+; CHECK-LABEL: @loop(
+; CHECK:       call float @powf(float %c, float 0x4019666660000000), !fastpow.cold ![[EMPTY:[0-9]+]], !fastpow.widen ![[EMPTY]]
 define void @loop(ptr %out, ptr %in, i64 %n) {
 entry:
   br label %body

@@ -1,0 +1,222 @@
+//===- lib/ColdCalls.cpp - Guards' cold calls, kept vectorizable -----------===//
+
+#include "ColdCalls.h"
+
+#include "llvm/ADT/SmallVector.h"
+#include "llvm/IR/IRBuilder.h"
+#include "llvm/IR/InstIterator.h"
+#include "llvm/IR/Instructions.h"
+#include "llvm/IR/MDBuilder.h"
+#include "llvm/IR/Module.h"
+#include "llvm/Transforms/Utils/BasicBlockUtils.h"
+
+using namespace llvm;
+
+namespace fastpow {
+namespace {
+
+constexpr const char *WidenKind = "fastpow.widen";
+constexpr const char *WrapperAttr = "fastpow-cold-wrapper";
+constexpr const char *VariantAttr = "fastpow-cold-variant"; // = wrapper name
+// Every fixed width the vectorizer may pick for a 32- or 64-bit element.
+constexpr unsigned VectorWidths[] = {2, 4, 8, 16, 32};
+
+/// The wrapper's body is one call: the original, with the wrapper's
+/// arguments. Returns a copy of it with \p Args, before \p Before.
+CallInst *inlineWrapperCall(Function &Wrapper, ArrayRef<Value *> Args,
+                            Instruction *Before, const DebugLoc &DL) {
+  auto *Inner = cast<CallInst>(Wrapper.getEntryBlock().getTerminator()->getOperand(0));
+  auto *Copy = cast<CallInst>(Inner->clone());
+  for (unsigned I = 0; I < Args.size(); ++I)
+    Copy->setArgOperand(I, Args[I]);
+  Copy->setDebugLoc(DL);
+  Copy->insertInto(Before->getParent(), Before->getIterator());
+  return Copy;
+}
+
+Function *createWrapper(CallInst &Cold) {
+  Module &M = *Cold.getModule();
+  Function *Wrapper =
+      Function::Create(Cold.getFunctionType(), GlobalValue::InternalLinkage,
+                       "fastpow.cold." + Cold.getCalledFunction()->getName(), M);
+  Wrapper->addFnAttr(Attribute::NoInline);
+  Wrapper->addFnAttr(WrapperAttr);
+  // The vectorizer widens no call that writes memory, and the library's pow
+  // writes only errno: the wrapper is taken not to, as under
+  // -fno-math-errno (the planner made sure this is the library's pow).
+  Wrapper->setDoesNotAccessMemory();
+  if (Cold.doesNotThrow())
+    Wrapper->setDoesNotThrow();
+  BasicBlock *Body = BasicBlock::Create(M.getContext(), "", Wrapper);
+  auto *Inner = cast<CallInst>(Cold.clone());
+  for (unsigned I = 0; I < Cold.arg_size(); ++I)
+    Inner->setArgOperand(I, Wrapper->getArg(I));
+  Inner->setDebugLoc(DebugLoc()); // The wrapper has no subprogram.
+  Inner->insertInto(Body, Body->end());
+  ReturnInst::Create(M.getContext(), Inner, Body);
+  return Wrapper;
+}
+
+/// Declares the masked variants of \p Wrapper and returns their VFABI
+/// mappings: _ZGV_LLVM_M<VF><v per argument>_<wrapper>(<variant>).
+std::string declareMaskedVariants(Function &Wrapper) {
+  Module &M = *Wrapper.getParent();
+  FunctionType *FT = Wrapper.getFunctionType();
+  std::string Mappings;
+  for (unsigned VF : VectorWidths) {
+    SmallVector<Type *, 3> Params;
+    for (Type *T : FT->params())
+      Params.push_back(FixedVectorType::get(T, VF));
+    Params.push_back(FixedVectorType::get(Type::getInt1Ty(M.getContext()), VF));
+    auto *VT = FunctionType::get(FixedVectorType::get(FT->getReturnType(), VF),
+                                 Params, false);
+    std::string Name = (Wrapper.getName() + ".M" + Twine(VF)).str();
+    Function *Variant = Function::Create(VT, GlobalValue::ExternalLinkage, Name, M);
+    Variant->addFnAttr(VariantAttr, Wrapper.getName());
+    Variant->setMemoryEffects(Wrapper.getMemoryEffects());
+    if (Wrapper.doesNotThrow())
+      Variant->setDoesNotThrow();
+    if (!Mappings.empty())
+      Mappings += ",";
+    Mappings += "_ZGV_LLVM_M" + std::to_string(VF) +
+                std::string(FT->getNumParams(), 'v') + "_" +
+                Wrapper.getName().str() + "(" + Variant->getName().str() + ")";
+  }
+  return Mappings;
+}
+
+/// Replaces a masked variant call by: if any lane is masked on, call the
+/// original for each such lane (a loop over the lanes); the other lanes are
+/// poison, which the vectorizer's select discards.
+void expandVariantCall(CallInst &VC, Function &Wrapper) {
+  LLVMContext &Ctx = VC.getContext();
+  unsigned NumArgs = VC.arg_size() - 1;
+  Value *Mask = VC.getArgOperand(NumArgs);
+  unsigned VF = cast<FixedVectorType>(Mask->getType())->getNumElements();
+  auto *ResultTy = VC.getType();
+  DebugLoc DL = VC.getDebugLoc();
+
+  IRBuilder<> B(&VC);
+  Value *Any = B.CreateOrReduce(Mask);
+  MDNode *Cold = MDBuilder(Ctx).createBranchWeights(1, 1u << 20);
+  Instruction *ThenTerm = SplitBlockAndInsertIfThen(Any, &VC, false, Cold);
+  BasicBlock *Head = ThenTerm->getParent()->getSinglePredecessor();
+  BasicBlock *Done = VC.getParent();
+  Function *F = Done->getParent();
+  BasicBlock *Lanes = ThenTerm->getParent();
+  Lanes->setName("fastpow.lanes");
+  BasicBlock *Call = BasicBlock::Create(Ctx, "fastpow.lane.call", F, Done);
+  BasicBlock *Next = BasicBlock::Create(Ctx, "fastpow.lane.next", F, Done);
+  ThenTerm->eraseFromParent();
+
+  B.SetInsertPoint(Lanes);
+  Type *IdxTy = B.getInt32Ty();
+  PHINode *Idx = B.CreatePHI(IdxTy, 2, "fastpow.lane");
+  PHINode *Acc = B.CreatePHI(ResultTy, 2);
+  B.CreateCondBr(B.CreateExtractElement(Mask, Idx), Call, Next);
+
+  B.SetInsertPoint(Call);
+  SmallVector<Value *, 3> Args;
+  for (unsigned I = 0; I < NumArgs; ++I)
+    Args.push_back(B.CreateExtractElement(VC.getArgOperand(I), Idx));
+  Instruction *Br = B.CreateBr(Next);
+  CallInst *Lane = inlineWrapperCall(Wrapper, Args, Br, DL);
+  B.SetInsertPoint(Br);
+  Value *WithLane = B.CreateInsertElement(Acc, Lane, Idx);
+
+  B.SetInsertPoint(Next);
+  PHINode *AccNext = B.CreatePHI(ResultTy, 2);
+  AccNext->addIncoming(Acc, Lanes);
+  AccNext->addIncoming(WithLane, Call);
+  Value *IdxNext = B.CreateAdd(Idx, ConstantInt::get(IdxTy, 1));
+  B.CreateCondBr(B.CreateICmpULT(IdxNext, ConstantInt::get(IdxTy, VF)), Lanes, Done);
+  Idx->addIncoming(ConstantInt::get(IdxTy, 0), Head);
+  Idx->addIncoming(IdxNext, Next);
+  Acc->addIncoming(PoisonValue::get(ResultTy), Head);
+  Acc->addIncoming(AccNext, Next);
+
+  B.SetInsertPoint(Done, Done->begin());
+  PHINode *Result = B.CreatePHI(ResultTy, 2);
+  Result->addIncoming(PoisonValue::get(ResultTy), Head);
+  Result->addIncoming(AccNext, Next);
+  Result->takeName(&VC);
+  VC.replaceAllUsesWith(Result);
+  VC.eraseFromParent();
+}
+
+SmallVector<CallInst *, 8> callsTo(Function &F) {
+  SmallVector<CallInst *, 8> Calls;
+  for (User *U : F.users())
+    if (auto *CI = dyn_cast<CallInst>(U); CI && CI->getCalledFunction() == &F)
+      Calls.push_back(CI);
+  return Calls;
+}
+
+} // namespace
+
+void markWidenable(CallInst &Cold) {
+  Cold.setMetadata(WidenKind, MDNode::get(Cold.getContext(), {}));
+}
+
+PreservedAnalyses FastpowWidenColdPass::run(Module &M, ModuleAnalysisManager &) {
+  SmallVector<CallInst *, 8> Marked;
+  for (Function &F : M)
+    for (Instruction &I : instructions(F))
+      if (auto *CI = dyn_cast<CallInst>(&I); CI && CI->getMetadata(WidenKind))
+        Marked.push_back(CI);
+  for (CallInst *Cold : Marked) {
+    Cold->setMetadata(WidenKind, nullptr);
+    // Only a scalar call to a known function is widened by the vectorizer.
+    if (Cold->getType()->isVectorTy() || !Cold->getCalledFunction())
+      continue;
+    Function *Wrapper = createWrapper(*Cold);
+    std::string Mappings = declareMaskedVariants(*Wrapper);
+    SmallVector<Value *, 3> Args(Cold->args());
+    CallInst *Call = CallInst::Create(Wrapper, Args, "", Cold);
+    Call->setDebugLoc(Cold->getDebugLoc());
+    Call->addFnAttr(Attribute::get(M.getContext(), "vector-function-abi-variant",
+                                   Mappings));
+    Call->takeName(Cold);
+    Cold->replaceAllUsesWith(Call);
+    Cold->eraseFromParent();
+  }
+  return Marked.empty() ? PreservedAnalyses::all() : PreservedAnalyses::none();
+}
+
+bool expandColdCalls(Module &M) {
+  SmallVector<Function *, 8> Wrappers, Variants;
+  for (Function &F : M) {
+    if (F.hasFnAttribute(WrapperAttr))
+      Wrappers.push_back(&F);
+    if (F.hasFnAttribute(VariantAttr))
+      Variants.push_back(&F);
+  }
+  for (Function *Variant : Variants) {
+    StringRef Name = Variant->getFnAttribute(VariantAttr).getValueAsString();
+    Function *Wrapper = M.getFunction(Name);
+    if (!Wrapper || !Wrapper->hasFnAttribute(WrapperAttr)) {
+      M.getContext().emitError("fastpow: '" + Variant->getName() +
+                               "' names no fastpow wrapper; left as it is");
+      continue;
+    }
+    for (CallInst *VC : callsTo(*Variant))
+      expandVariantCall(*VC, *Wrapper);
+  }
+  for (Function *Wrapper : Wrappers)
+    for (CallInst *Call : callsTo(*Wrapper)) {
+      SmallVector<Value *, 3> Args(Call->args());
+      CallInst *Inlined = inlineWrapperCall(*Wrapper, Args, Call, Call->getDebugLoc());
+      Inlined->takeName(Call);
+      Call->replaceAllUsesWith(Inlined);
+      Call->eraseFromParent();
+    }
+  for (Function *F : Variants)
+    if (F->use_empty())
+      F->eraseFromParent();
+  for (Function *F : Wrappers)
+    if (F->use_empty())
+      F->eraseFromParent();
+  return !Wrappers.empty() || !Variants.empty();
+}
+
+} // namespace fastpow

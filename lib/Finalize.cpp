@@ -1,0 +1,79 @@
+//===- lib/Finalize.cpp - fastpow's last pass in the pipeline --------------===//
+
+#include "Finalize.h"
+#include "ColdCalls.h"
+
+#include "llvm/ADT/SmallPtrSet.h"
+#include "llvm/Analysis/LoopInfo.h"
+#include "llvm/IR/IRBuilder.h"
+#include "llvm/IR/InstIterator.h"
+#include "llvm/IR/IntrinsicInst.h"
+#include "llvm/IR/Module.h"
+
+using namespace llvm;
+
+namespace fastpow {
+namespace {
+
+constexpr const char *EmittedKind = "fastpow.emitted";
+
+/// A scalar integer min/max as the compare and select it stands for.
+SelectInst *expandMinMax(MinMaxIntrinsic &MM) {
+  IRBuilder<> B(&MM);
+  Value *L = MM.getLHS(), *R = MM.getRHS();
+  Value *Cmp = B.CreateICmp(MM.getPredicate(), L, R);
+  auto *Sel = cast<SelectInst>(B.CreateSelect(Cmp, L, R));
+  Sel->takeName(&MM);
+  MM.replaceAllUsesWith(Sel);
+  MM.eraseFromParent();
+  return Sel;
+}
+
+/// Marks the scalar integer selects (and min/max, expanded) of every
+/// innermost loop that holds emitted code !unpredictable.
+bool keepLoopsBranchFree(Function &F, LoopInfo &LI) {
+  SmallPtrSet<Loop *, 4> Loops;
+  for (Instruction &I : instructions(F))
+    if (I.getMetadata(EmittedKind)) {
+      I.setMetadata(EmittedKind, nullptr);
+      if (Loop *L = LI.getLoopFor(I.getParent()); L && L->isInnermost())
+        Loops.insert(L);
+    }
+  MDNode *Unpredictable = MDNode::get(F.getContext(), {});
+  bool Changed = false;
+  for (Loop *L : Loops)
+    for (BasicBlock *BB : L->blocks())
+      for (Instruction &I : make_early_inc_range(*BB)) {
+        if (!I.getType()->isIntegerTy())
+          continue;
+        SelectInst *Sel = dyn_cast<SelectInst>(&I);
+        if (auto *MM = dyn_cast<MinMaxIntrinsic>(&I))
+          Sel = expandMinMax(*MM);
+        if (Sel) {
+          Sel->setMetadata(LLVMContext::MD_unpredictable, Unpredictable);
+          Changed = true;
+        }
+      }
+  return Changed;
+}
+
+} // namespace
+
+void markEmitted(Instruction &I) {
+  I.setMetadata(EmittedKind, MDNode::get(I.getContext(), {}));
+}
+
+PreservedAnalyses FastpowFinalizePass::run(Module &M, ModuleAnalysisManager &MAM) {
+  bool Changed = expandColdCalls(M);
+  auto &FAM = MAM.getResult<FunctionAnalysisManagerModuleProxy>(M).getManager();
+  for (Function &F : M) {
+    if (F.isDeclaration())
+      continue;
+    if (Changed)
+      FAM.invalidate(F, PreservedAnalyses::none());
+    Changed |= keepLoopsBranchFree(F, FAM.getResult<LoopAnalysis>(F));
+  }
+  return Changed ? PreservedAnalyses::none() : PreservedAnalyses::all();
+}
+
+} // namespace fastpow

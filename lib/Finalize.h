@@ -1,0 +1,37 @@
+//===- lib/Finalize.h - fastpow's last pass in the pipeline ------*- C++ -*-===//
+//
+// At the optimizer's end, after the vectorizer and the last InstCombine:
+//  - expands the guards' widened cold calls (ColdCalls.h);
+//  - keeps the emitted sequence branch-free in scalar loops. x86's
+//    cmov-to-branch conversion turns the segment maxima and the underflow
+//    select into branches, which mispredict on shading data (the segment of
+//    each base is as good as random): the integer selects and min/max of a
+//    loop that holds the sequence are marked !unpredictable, which both
+//    keeps them cmov and is true of them.
+//
+//===----------------------------------------------------------------------===//
+
+#ifndef FASTPOW_FINALIZE_H
+#define FASTPOW_FINALIZE_H
+
+#include "llvm/IR/PassManager.h"
+
+namespace llvm {
+class Instruction;
+} // namespace llvm
+
+namespace fastpow {
+
+/// Tags an instruction of the emitted sequence, for fastpow-finalize.
+void markEmitted(llvm::Instruction &I);
+
+class FastpowFinalizePass : public llvm::PassInfoMixin<FastpowFinalizePass> {
+public:
+  llvm::PreservedAnalyses run(llvm::Module &M, llvm::ModuleAnalysisManager &MAM);
+  // Wrappers and variant declarations must never reach code generation.
+  static bool isRequired() { return true; }
+};
+
+} // namespace fastpow
+
+#endif // FASTPOW_FINALIZE_H

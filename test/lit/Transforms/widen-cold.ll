@@ -1,0 +1,63 @@
+; A guard's cold call in a loop stays vectorizable: fastpow-widen-cold moves
+; it into a wrapper with masked vector variants, the loop vectorizer widens
+; the guard into the vector fast path plus one masked variant call (mask:
+; the lanes outside the domain), and fastpow-finalize expands that call into
+; "if any lane failed, call powf for each failed lane" and inlines the
+; wrapper back. Nothing of either survives.
+; RUN: %fastpow-opt -passes='function(fastpow),fastpow-widen-cold' -S %s | FileCheck %s --check-prefix=WIDE
+; RUN: %fastpow-opt -passes='function(fastpow),fastpow-widen-cold,function(loop-vectorize),fastpow-finalize' -force-vector-width=4 -S %s | FileCheck %s
+; Without the vectorizer, the wrapper is inlined back: the plain guard.
+; RUN: %fastpow-opt -passes='function(fastpow),fastpow-widen-cold,fastpow-finalize' -S %s | FileCheck %s --check-prefix=SCALAR
+
+target datalayout = "e-m:e-p270:32:32-p271:32:32-p272:64:64-i64:64-i128:128-f80:128-n8:16:32:64-S128"
+target triple = "x86_64-unknown-linux-gnu"
+
+; WIDE-LABEL: @below_only(
+; WIDE:       fastpow.libcall:
+; WIDE-NEXT:  %{{.*}} = call float @fastpow.cold.powf(float %c, float 0x4037B33340000000) #[[ATTR:[0-9]+]]
+; WIDE:       define internal float @fastpow.cold.powf(float %0, float %1) #[[WRAPPER:[0-9]+]] {
+; WIDE-NEXT:  %3 = call float @powf(float %0, float %1), !fastpow.cold
+; WIDE-NEXT:  ret float %3
+; WIDE:       declare <4 x float> @fastpow.cold.powf.M4(<4 x float>, <4 x float>, <4 x i1>)
+; WIDE:       attributes #[[WRAPPER]] = { noinline nounwind memory(none) "fastpow-cold-wrapper" }
+; WIDE:       attributes #[[ATTR]] = { "vector-function-abi-variant"="_ZGV_LLVM_M2vv_fastpow.cold.powf(fastpow.cold.powf.M2),_ZGV_LLVM_M4vv_fastpow.cold.powf(fastpow.cold.powf.M4),
+
+; CHECK-LABEL: @below_only(
+; CHECK:       vector.body:
+; CHECK:       %[[OUT:.*]] = {{fcmp ugt <4 x float>|xor <4 x i1>}}
+; One check per vector; the lanes outside [0, 1] call powf one by one.
+; CHECK:       %[[ANY:.*]] = call i1 @llvm.vector.reduce.or.v4i1(<4 x i1> %[[OUT]])
+; CHECK-NEXT:  br i1 %[[ANY]], label %fastpow.lanes, label %{{.*}}, !prof
+; CHECK:       fastpow.lanes:
+; CHECK:       %[[LANE:.*]] = extractelement <4 x i1> %[[OUT]], i32 %fastpow.lane
+; CHECK-NEXT:  br i1 %[[LANE]], label %fastpow.lane.call, label %fastpow.lane.next
+; CHECK:       fastpow.lane.call:
+; CHECK:       call float @powf(float %{{.*}}, float %{{.*}}), !fastpow.cold
+; The fast path, four lanes at once; the failed lanes take powf's values.
+; CHECK:       fmul <4 x float> %{{.*}}, {{.*}}0x4037B33340000000
+; CHECK:       select <4 x i1> %[[OUT]]
+; CHECK-NOT:   fastpow.cold.powf
+; SCALAR-LABEL: @below_only(
+; SCALAR:       fastpow.libcall:
+; SCALAR-NEXT:  %{{.*}} = call float @powf(float %c, float 0x4037B33340000000), !fastpow.cold
+; SCALAR-NOT:   fastpow.cold.powf
+define void @below_only(ptr noalias %out, ptr noalias %in, i64 %n) {
+entry:
+  br label %body
+body:
+  %i = phi i64 [ 0, %entry ], [ %next, %body ]
+  %p = getelementptr float, ptr %in, i64 %i
+  %x = load float, ptr %p
+  %c = call float @llvm.maxnum.f32(float %x, float 0.0)
+  %r = call float @powf(float %c, float 0x4037B33340000000)
+  %q = getelementptr float, ptr %out, i64 %i
+  store float %r, ptr %q
+  %next = add i64 %i, 1
+  %done = icmp eq i64 %next, %n
+  br i1 %done, label %exit, label %body
+exit:
+  ret void
+}
+
+declare float @powf(float, float) nounwind
+declare float @llvm.maxnum.f32(float, float)
