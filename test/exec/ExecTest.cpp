@@ -40,12 +40,17 @@ struct material {
 #define BUILD_KERNELS(P)                                                       \
   EXPONENTS(P##_DECLARE)                                                       \
   float P##_clamp(float);                                                      \
+  float P##_max0(float);                                                       \
   float P##_below_only(float);                                                 \
   float P##_material(const material *, float);                                 \
   double P##_dbl(double);                                                      \
   float P##_powi1000(float);                                                   \
   float P##_std_pow(float);                                                    \
-  float P##_std_material(const material *, float);
+  float P##_std_material(const material *, float);                            \
+  void P##_row_below_only(float *, const float *, int);                        \
+  void P##_row_raw(float *, const float *, int);                               \
+  void P##_row_invariant(float *, const float *, int, float);                  \
+  void P##_row_per_element(float *, const float *, const int *, const float *, int);
 #define fast_DECLARE(name, s)                                                  \
   float fast_##name(float);                                                    \
   void fast_row_##name(float *, const float *, int);
@@ -139,6 +144,9 @@ struct Build {
   float (*BelowOnly)(float), (*Material)(const material *, float);
   double (*Dbl)(double);
   float (*Powi1000)(float), (*StdPow)(float), (*StdMaterial)(const material *, float);
+  void (*RowBelowOnly)(float *, const float *, int), (*RowRaw)(float *, const float *, int);
+  void (*RowInvariant)(float *, const float *, int, float);
+  void (*RowPerElement)(float *, const float *, const int *, const float *, int);
 
   /// The reference of the datapath this build uses, s in its range.
   float datapath(float X, float S) const {
@@ -157,7 +165,8 @@ Build fmulBuild() {
 #define FMUL_ENTRY(name, s) {#name, s, fast_##name, libm_##name, fast_row_##name, libm_row_##name},
               EXPONENTS(FMUL_ENTRY)},
           fast_below_only, fast_material, fast_dbl, fast_powi1000, fast_std_pow,
-          fast_std_material};
+          fast_std_material, fast_row_below_only, fast_row_raw, fast_row_invariant,
+          fast_row_per_element};
 }
 
 Build paperBuild() {
@@ -167,7 +176,8 @@ Build paperBuild() {
 #define PAPER_ENTRY(name, s) {#name, s, paper_##name, libm_##name, paper_row_##name, libm_row_##name},
               EXPONENTS(PAPER_ENTRY)},
           paper_below_only, paper_material, paper_dbl, paper_powi1000, paper_std_pow,
-          paper_std_material};
+          paper_std_material, paper_row_below_only, paper_row_raw, paper_row_invariant,
+          paper_row_per_element};
 }
 
 /// The reference for powf(clamp01(x), s) as the pass lowers it: a multiply
@@ -280,6 +290,67 @@ void checkCallForms(const Build &B, const std::vector<float> &In) {
                  [&](float D) { return B.datapath(fast_clamp(D), 1000.0f); });
 }
 
+/// Runs \p Row over \p In in one call (so the vector body sees every kind
+/// of lane side by side) and compares each element with \p Want.
+void expectRowBits(const char *What, const char *Name, const std::vector<float> &In,
+                   const std::function<void(float *, const float *, int)> &Row,
+                   const std::function<float(size_t, float)> &Want) {
+  std::vector<float> Out(In.size());
+  Row(Out.data(), In.data(), int(In.size()));
+  for (size_t I = 0; I < In.size(); ++I) {
+    float W = Want(I, In[I]);
+    if (bitsOf(Out[I]) != bitsOf(W) && !(std::isnan(Out[I]) && std::isnan(W))) {
+      char Detail[160];
+      std::snprintf(Detail, sizeof Detail, "element %zu, input %a: got %a, want %a",
+                    I, In[I], Out[I], W);
+      return report(false, What, Name, Detail);
+    }
+  }
+  char Detail[64];
+  std::snprintf(Detail, sizeof Detail, "%zu elements", In.size());
+  report(true, What, Name, Detail);
+}
+
+/// Guarded loops, vectorized with a masked cold call: the reference where
+/// the lane is in the domain, libm's powf for the lanes that are not.
+void checkGuardedLoops(const Build &B, const std::vector<float> &In) {
+  expectRowBits("vector guard: ref in, libm out", "row_below_only", In,
+                B.RowBelowOnly, [&](size_t, float X) {
+                  float C = fast_max0(X); // As compiled (any NaN gives 0).
+                  return C <= 1.f ? B.datapath(C, 23.7f) : ::powf(C, 23.7f);
+                });
+  expectRowBits("vector guard: ref in, libm out", "row_raw", In, B.RowRaw,
+                [&](size_t, float X) {
+                  bool In01 = !std::signbit(X) && X <= 1.f;
+                  return In01 ? B.datapath(X, 20.3f) : ::powf(X, 20.3f);
+                });
+  for (float S : {0.0f, 6.35f, 300.0f, 1425.0f, -1.0f, NAN}) {
+    char Name[48];
+    std::snprintf(Name, sizeof Name, "row_invariant s=%g", S);
+    std::vector<float> Some(In.begin(), In.begin() + 1000000);
+    expectRowBits("vector guard: run-time s", Name, Some,
+                  [&](float *O, const float *I, int N) { B.RowInvariant(O, I, N, S); },
+                  [&](size_t, float X) {
+                    float C = fast_clamp(X);
+                    return B.exponentInRange(S) ? B.datapath(C, S) : ::powf(C, S);
+                  });
+  }
+  // A material table with an exponent out of every range among the rest.
+  const float Shininess[] = {6.35f, 47.3f, 0.5f, 1425.0f, -2.0f, 255.9f, 0.0f};
+  std::vector<int> Mat(In.size());
+  std::mt19937 Rng(7);
+  for (int &M : Mat)
+    M = int(Rng() % 7);
+  expectRowBits("vector guard: per-element s", "row_per_element", In,
+                [&](float *O, const float *I, int N) {
+                  B.RowPerElement(O, I, Mat.data(), Shininess, N);
+                },
+                [&](size_t K, float X) {
+                  float C = fast_clamp(X), S = Shininess[Mat[K]];
+                  return B.exponentInRange(S) ? B.datapath(C, S) : ::powf(C, S);
+                });
+}
+
 void checkTotal(const std::vector<float> &In) {
   // The total policy: the reference's bits for every input.
   expectSameBits("total: reference", "total_any", In, fast_total_any,
@@ -324,6 +395,7 @@ int main() {
       if (K.S == 6.35f || K.S == 60.0f || K.S == 0.5f || K.S == 1000.0f)
         checkRowExhaustive(B, K);
     checkCallForms(B, In);
+    checkGuardedLoops(B, In);
   }
   expectSameBits("without flag == libm powf", "std_pow", In, libm_std_pow,
                  [](float D) { return ::powf(D > 0.f ? D : 0.f, 47.3f); });

@@ -20,6 +20,7 @@
 /* The clamp alone, so the test applies exactly the compiled clamp (clang's
  * minnum treats a signaling NaN like a quiet one; glibc's fminf does not). */
 float KERNEL(clamp)(float d) { return CLAMP01(d); }
+float KERNEL(max0)(float d) { return fmaxf(d, 0.f); }
 
 EXPONENTS(SCALAR)
 EXPONENTS(ROW)
@@ -40,3 +41,26 @@ double KERNEL(dbl)(double d) { return pow(fmax(fmin(d, 1.0), 0.0), 47.3); }
 
 /* -ffast-math's form of an integer exponent. */
 float KERNEL(powi1000)(float d) { return __builtin_powif(CLAMP01(d), 1000); }
+
+/* Guarded loops, which the vectorizer widens with a masked cold call: the
+ * base bounded below only, nothing known, a loop-invariant run-time
+ * exponent, and a per-element one from a material table. */
+void KERNEL(row_below_only)(float *restrict out, const float *restrict in, int n) {
+  for (int i = 0; i < n; ++i)
+    out[i] = powf(fmaxf(in[i], 0.f), 23.7f);
+}
+void KERNEL(row_raw)(float *restrict out, const float *restrict in, int n) {
+  for (int i = 0; i < n; ++i)
+    out[i] = powf(in[i], 20.3f);
+}
+void KERNEL(row_invariant)(float *restrict out, const float *restrict in, int n,
+                           float s) {
+  for (int i = 0; i < n; ++i)
+    out[i] = powf(CLAMP01(in[i]), s);
+}
+void KERNEL(row_per_element)(float *restrict out, const float *restrict in,
+                             const int *restrict mat, const float *shininess,
+                             int n) {
+  for (int i = 0; i < n; ++i)
+    out[i] = powf(CLAMP01(in[i]), shininess[mat[i]]);
+}
