@@ -9,6 +9,7 @@
 #define FASTPOW_COMPAT_H
 
 #include "llvm/Analysis/SimplifyQuery.h"
+#include "llvm/Support/InstructionCost.h"
 #include "llvm/Analysis/ValueTracking.h"
 #include "llvm/Config/llvm-config.h"
 #include "llvm/IR/IntrinsicInst.h"
@@ -28,6 +29,7 @@
 #include "llvm/Support/KnownFPClass.h"
 #endif
 
+#include <cmath>
 #include <functional>
 
 namespace fastpow {
@@ -98,6 +100,18 @@ inline void registerOptimizerLast(llvm::PassBuilder &PB, ModuleCallback Callback
                  llvm::ThinOrFullLTOPhase) { Callback(MPM, Level); });
 #else
   PB.registerOptimizerLastEPCallback(Callback);
+#endif
+}
+
+/// An InstructionCost as a number (invalid: infinite); LLVM 22 dropped the
+/// std::optional around it.
+inline double costValue(const llvm::InstructionCost &C) {
+  if (!C.isValid())
+    return HUGE_VAL;
+#if LLVM_VERSION_MAJOR >= 22
+  return double(C.getValue());
+#else
+  return double(*C.getValue());
 #endif
 }
 

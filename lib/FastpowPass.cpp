@@ -16,6 +16,7 @@
 #include "llvm/Analysis/LoopInfo.h"
 #include "llvm/Analysis/OptimizationRemarkEmitter.h"
 #include "llvm/Analysis/TargetLibraryInfo.h"
+#include "llvm/Analysis/TargetTransformInfo.h"
 #include "llvm/IR/Dominators.h"
 #include "llvm/IR/InstIterator.h"
 #include "llvm/Support/Format.h"
@@ -134,6 +135,9 @@ void reportTransformed(OptimizationRemarkEmitter &ORE, const PowCall &P,
       R << ". In a loop the cold call stays vectorizable: a vectorized loop "
            "checks each vector once and calls '"
         << P.Name << "' only for the lanes outside the domain";
+    if (Pl.How == Strategy::Datapath || Pl.How == Strategy::Total)
+      R << ". Cost " << ore::NV("Cost", unsigned(Pl.FastCost)) << " against the call's "
+        << ore::NV("CallCost", unsigned(Pl.CallCost));
     return R;
   });
 }
@@ -169,8 +173,10 @@ PreservedAnalyses FastpowPass::run(Function &F, FunctionAnalysisManager &FAM) {
   // Plan and report every call before changing the IR: guards split blocks,
   // which would leave the analyses the planner and the remarks read stale.
   SmallVector<std::pair<PowCall, Plan>, 8> Lowerings;
+  auto &TTI = FAM.getResult<TargetIRAnalysis>(F);
   for (const PowCall &P : Calls) {
-    Decision D = planPow(P, TLI, SQ, Opts);
+    bool InLoop = LI.getLoopFor(P.Call->getParent()) != nullptr;
+    Decision D = planPow(P, TLI, TTI, SQ, Opts, InLoop);
     if (D.MissedName) {
       if (Opts.ReportMissed)
         ORE.emit([&] {

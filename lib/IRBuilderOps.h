@@ -83,6 +83,7 @@ public:
   }
   Real litReal(float V) { return llvm::ConstantFP::get(floatTy(), V); }
   Real toReal(Word A) { return B.CreateSIToFP(A, floatTy()); }
+  Real bitsToReal(Word A) { return B.CreateBitCast(A, floatTy()); }
   Real fmul(Real A, Real C) { return B.CreateFMul(A, C); }
   Real minReal(Real A, float C) {
     // a < c ? a : c: one minss/minps on x86, c for a NaN a.

@@ -196,6 +196,23 @@ Value *emitGuardCondition(IRBuilderBase &B, const PowCall &P, const Plan &Pl) {
 
 } // namespace
 
+InstructionCost loweringCost(const PowCall &P, const Plan &Pl,
+                             const TargetTransformInfo &TTI) {
+  Function &F = *P.Call->getFunction();
+  BasicBlock *Scratch = BasicBlock::Create(F.getContext(), "", &F);
+  IRBuilder<InstSimplifyFolder> B(Scratch, InstSimplifyFolder(F.getDataLayout()));
+  emitFastPath(B, P, Pl);
+  if (Pl.guarded())
+    emitGuardCondition(B, P, Pl);
+  InstructionCost Cost = 0;
+  for (Instruction &I : *Scratch)
+    Cost += TTI.getInstructionCost(&I, TargetTransformInfo::TCK_RecipThroughput);
+  for (Instruction &I : *Scratch)
+    I.dropAllReferences();
+  Scratch->eraseFromParent();
+  return Cost;
+}
+
 static constexpr const char *ColdCallKind = "fastpow.cold";
 
 void markColdCall(CallInst &CI) {

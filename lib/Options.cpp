@@ -27,7 +27,7 @@ static Error invalid(StringRef Param, StringRef Why) {
   return make_error<StringError>(
       formatv("invalid fastpow pass parameter '{0}': {1} (expected "
               "policy=guard|total|leave, variant=fmul|paper, double, no-double, max-chain=N, "
-              "opt-in-only, no-missed-remarks)",
+              "opt-in-only, no-missed-remarks, no-cost-model)",
               Param, Why)
           .str(),
       inconvertibleErrorCode());
@@ -68,6 +68,8 @@ Expected<FastpowOptions> parseFastpowOptions(StringRef Params) {
       Opts.OptInOnly = true;
     } else if (Param == "no-missed-remarks") {
       Opts.ReportMissed = false;
+    } else if (Param == "no-cost-model") {
+      Opts.UseCostModel = false;
     } else {
       return invalid(Param, "unknown parameter");
     }

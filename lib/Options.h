@@ -35,14 +35,17 @@ struct FastpowOptions {
   /// Only functions annotated "fastpow" (clang's pipeline without
   /// -fast-specular); otherwise every function not annotated "no-fastpow".
   bool OptInOnly = false;
+  /// Leave a call where the replacement would cost more than the call.
+  bool UseCostModel = true;
   /// Emit missed remarks (off for the early run in clang's pipeline, where
   /// the late run reports what is still left).
   bool ReportMissed = true;
 };
 
 /// Parses the parameters of -passes='fastpow<...>':
-///   policy=guard|total|leave; variant=fmul|paper; double / no-double; max-chain=N; opt-in-only;
-///   no-missed-remarks. Unknown or malformed parameters are an error.
+///   policy=guard|total|leave; variant=fmul|paper; double / no-double;
+///   max-chain=N; opt-in-only; no-missed-remarks; no-cost-model. Unknown or
+///   malformed parameters are an error.
 llvm::Expected<FastpowOptions> parseFastpowOptions(llvm::StringRef Params);
 
 llvm::StringRef policyName(MissingFactPolicy P);

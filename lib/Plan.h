@@ -52,6 +52,10 @@ struct Plan {
 
   SiteFacts Facts;
 
+  // The cost model (Strategy::Datapath and Total): reciprocal throughput of
+  // the emitted code per call, and of the library call it replaces.
+  double FastCost = 0, CallCost = 0;
+
   bool guarded() const { return GuardLow || GuardHigh || GuardNaN || GuardExponent; }
 };
 

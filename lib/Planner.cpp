@@ -2,6 +2,7 @@
 
 #include "Planner.h"
 #include "BaseRange.h"
+#include "Compat.h"
 #include "Lowering.h"
 
 #include "llvm/ADT/StringExtras.h"
@@ -51,10 +52,9 @@ std::string baseGaps(const FPRange &Base) {
 /// The branch-free form: only what the base's range leaves open. The total
 /// form works on |x|, so the facts come from the magnitude's range; a range
 /// that reaches 0 may hold -0, which has the sign of a negative base.
-Decision planTotal(Plan Pl, const FPRange &Base) {
+Plan planTotal(Plan Pl, const FPRange &Base) {
   Pl.How = Strategy::Total;
-  Pl.Mul = Multiplier::Wide;
-  Pl.C = &WideCore;
+  Pl.Mul = Multiplier::Fmul;
   double MagLo = Base.Lo >= 0 ? Base.Lo : (Base.Hi < 0 ? -Base.Hi : 0.0);
   double MagHi = std::max(-Base.Lo, Base.Hi);
   SiteFacts &F = Pl.Facts;
@@ -65,13 +65,41 @@ Decision planTotal(Plan Pl, const FPRange &Base) {
                          (!Base.KnownNotSubnormal && MagLo < 0x1p-126 && MagHi > 0);
   F.BaseMayBeZero = MagLo <= 0.0;
   F.BaseMayBeOne = MagLo <= 1.0 && MagHi >= 1.0;
-  return Decision::take(Pl);
+  return Pl;
 }
 
 } // namespace
 
+double libmPowCost(const Type *Elt) { return Elt->isDoubleTy() ? 70 : 56; }
+
+/// The cost model: the emitted code against the call it replaces. A call in
+/// a loop is costed per lane of the vector the loop vectorizer would use,
+/// since the sequence is what lets the loop vectorize at all.
+static Decision costed(const PowCall &P, Plan Pl, const TargetTransformInfo &TTI,
+                       bool InLoop, bool Enforce) {
+  Type *Ty = P.Call->getType();
+  unsigned Lanes = 1;
+  if (auto *VT = dyn_cast<FixedVectorType>(Ty))
+    Lanes = VT->getNumElements();
+  Pl.FastCost = compat::costValue(loweringCost(P, Pl, TTI));
+  Pl.CallCost = libmPowCost(Ty->getScalarType()) * Lanes;
+  double Widening = 1;
+  if (InLoop && Lanes == 1) {
+    unsigned Bits = TTI.getRegisterBitWidth(TargetTransformInfo::RGK_FixedWidthVector)
+                        .getFixedValue();
+    Widening = std::max(1u, Bits / Ty->getScalarSizeInBits());
+  }
+  if (Enforce && Pl.FastCost / Widening >= Pl.CallCost)
+    return Decision::leave(
+        "NotCheaper", "the replacement would cost " + std::to_string(int(Pl.FastCost)) +
+                          " against the call's " + std::to_string(int(Pl.CallCost)) +
+                          " (reciprocal throughput)");
+  return Decision::take(Pl);
+}
+
 Decision planPow(const PowCall &P, const TargetLibraryInfo &TLI,
-                 const SimplifyQuery &SQ, const FastpowOptions &Opts) {
+                 const TargetTransformInfo &TTI, const SimplifyQuery &SQ,
+                 const FastpowOptions &Opts, bool InLoop) {
   if (const char *Why = whyNotMathPow(P, TLI))
     return Decision::leave("NotMathPow", Why);
 
@@ -126,7 +154,7 @@ Decision planPow(const PowCall &P, const TargetLibraryInfo &TLI,
     double Limit = Pl.IsDouble ? PaperCore.ExponentLimit : WideCore.ExponentLimit;
     if (!(*S > 0 && (Fmul || *S < Limit))) {
       if (TotalAllowed)
-        return planTotal(Pl, Base);
+        return costed(P, planTotal(Pl, Base), TTI, InLoop, Opts.UseCostModel);
       return Decision::leave(
           "ExponentOutOfRange",
           std::string(Fmul ? "the exponent is not positive"
@@ -146,7 +174,7 @@ Decision planPow(const PowCall &P, const TargetLibraryInfo &TLI,
                              "the exponent is not a compile-time constant "
                              "(policy=leave)");
     if (TotalAllowed)
-      return planTotal(Pl, Base);
+      return costed(P, planTotal(Pl, Base), TTI, InLoop, Opts.UseCostModel);
     Pl.GuardExponent = true;
   }
 
@@ -155,7 +183,7 @@ Decision planPow(const PowCall &P, const TargetLibraryInfo &TLI,
     if (Opts.Policy == MissingFactPolicy::Leave)
       return Decision::leave("BaseNotInUnitInterval", baseGaps(Base));
     if (TotalAllowed)
-      return planTotal(Pl, Base);
+      return costed(P, planTotal(Pl, Base), TTI, InLoop, Opts.UseCostModel);
     // The lower check tests the sign bit (so -0 and, under DAZ, negative
     // subnormals take the call too); the upper one is an ordered compare,
     // which also rejects NaN.
@@ -177,7 +205,7 @@ Decision planPow(const PowCall &P, const TargetLibraryInfo &TLI,
   F.BaseMayBeZero = Base.mayBeZero() && !AtLeastOne;
   F.BaseMayBeOne = Base.mayBeOne();
   F.ExponentMayBeZero = !S; // A positive constant is never 0 in the register.
-  return Decision::take(Pl);
+  return costed(P, Pl, TTI, InLoop, Opts.UseCostModel);
 }
 
 } // namespace fastpow

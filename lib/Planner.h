@@ -8,6 +8,7 @@
 #include "PowCall.h"
 
 #include "llvm/Analysis/SimplifyQuery.h"
+#include "llvm/Analysis/TargetTransformInfo.h"
 
 namespace fastpow {
 
@@ -16,7 +17,12 @@ namespace fastpow {
 /// exponent, what do the facts say of the base, and what the policy does
 /// with what they leave open.
 Decision planPow(const PowCall &P, const llvm::TargetLibraryInfo &TLI,
-                 const llvm::SimplifyQuery &SQ, const FastpowOptions &Opts);
+                 const llvm::TargetTransformInfo &TTI, const llvm::SimplifyQuery &SQ,
+                 const FastpowOptions &Opts, bool InLoop);
+
+/// What a library pow costs per element, in TargetTransformInfo's
+/// reciprocal-throughput units (see docs/DESIGN.md for the calibration).
+double libmPowCost(const llvm::Type *Elt);
 
 } // namespace fastpow
 

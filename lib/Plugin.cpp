@@ -58,6 +58,11 @@ static cl::opt<CoreChoice> Core(
                           "the paper's 8.16 integer datapath, bit for bit "
                           "(the wide core for s >= 256)")));
 
+static cl::opt<bool> CostModel(
+    "fast-specular-cost-model", cl::init(true),
+    cl::desc("Leave a call where the replacement would cost more than the "
+             "call on this target (default on)"));
+
 static cl::opt<bool> AllowDouble(
     "fast-specular-double", cl::init(false),
     cl::desc("Also compute double pow in single precision (without this, "
@@ -75,6 +80,7 @@ static FastpowOptions pipelineOptions(bool Late) {
   Opts.Policy = Late ? Policy.getValue() : MissingFactPolicy::Leave;
   Opts.Core = Core;
   Opts.AllowDouble = AllowDouble;
+  Opts.UseCostModel = CostModel;
   Opts.MaxChainMultiplies = MaxChain;
   Opts.OptInOnly = !FastSpecular;
   Opts.ReportMissed = Late;

@@ -23,10 +23,13 @@ constexpr unsigned chainMultiplies(unsigned N) {
 }
 
 /// The cost model: a chain of at most this many multiplies replaces the
-/// ~45-instruction datapath (each multiply is one instruction and about as
-/// exact as pow). Covers 3 to 6, 8 to 12, 16, 17, 18, 20, 24, 32, 33, 34,
-/// 36, 40, 48, 64, ...
-constexpr unsigned DefaultMaxChainMultiplies = 6;
+/// datapath, whose cheapest form is about 25 instructions (x86 TTI cost 38
+/// scalar). A multiply is one instruction at half a cycle of throughput on
+/// current x86 cores (two FMA ports), so 12 of them cost about a third of
+/// the datapath's throughput, and x^n stays within n ulps of pow (tested);
+/// the dependent chain's latency is hidden in loops. Covers every n < 128 but 127 (and
+/// 35, clang's own -ffast-math chain), 128 to 160, ... (chainMultiplies).
+constexpr unsigned DefaultMaxChainMultiplies = 12;
 
 /// x^N, N >= 1, by right-to-left square-and-multiply: the order of the
 /// multiplies, and so every rounding, is fixed here.

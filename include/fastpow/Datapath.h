@@ -15,7 +15,7 @@
 // uses a float type Real: toReal (signed int to float, rounded to nearest),
 // fmul, minReal(a, c) (a < c ? a : c, so c for a NaN a), truncToWord (float
 // to signed int, toward zero; only ever given values in [0, 2^31)),
-// realIsZero, and litReal.
+// realIsZero, bitsToReal, and litReal.
 // Arithmetic wraps
 // modulo 2^32 (2^64 for Wide), shift amounts are always below the width.
 //
@@ -335,7 +335,7 @@ typename Ops::Word doubleExponentToFixed(Ops &O, typename Ops::Word FloatBits,
 
 /// pow for every float x and s (the "total" policy): the IEEE special cases
 /// exactly as C's pow defines them (F.9.4.4), the approximation elsewhere,
-/// through the wide core on min(|x|, 1/|x|) and |s| (saturated at 65536).
+/// through the fmul core on min(|x|, 1/|x|) and |s|.
 /// Branch-free. \p F drops the handling of what the call site excludes.
 template <class Ops>
 typename Ops::Word fastpowTotalBits(Ops &O, typename Ops::Word X,
@@ -359,8 +359,7 @@ typename Ops::Word fastpowTotalBits(Ops &O, typename Ops::Word X,
   SiteFacts CoreFacts = F;
   CoreFacts.BaseMayBeZero = F.BaseMayBeZero || F.BaseMayBeAboveOne;
   CoreFacts.ExponentMayBeZero = false; // Handled last, over everything.
-  auto S32 = exponentToFixed(O, SBits, WideCore.FixedMax);
-  auto R = fastpowBits(O, CoreBase, S32, CoreFacts, WideCore);
+  auto R = fastpowFmulBits(O, CoreBase, O.bitsToReal(SMag), CoreFacts);
   R = O.select(Invert, O.recipBits(R), R);
 
   auto XIsOne = O.eq(X, O.lit(k::OneBits));

@@ -55,6 +55,7 @@ struct ScalarOps {
   static Word intToFloatBits(Word A) { return bitsOf(float(int32_t(A))); }
   static Real litReal(float V) { return V; }
   static Real toReal(Word A) { return float(int32_t(A)); }
+  static Real bitsToReal(Word A) { return floatOf(A); }
   static Real fmul(Real A, Real B) { return A * B; }
   static Real minReal(Real A, float C) { return A < C ? A : C; }
   static Word truncToWord(Real A) { return Word(int32_t(A)); }

@@ -63,7 +63,7 @@ double fastpow_f64_fixed(double base, uint32_t s_fixed);
 double fastpow_f64(double base, double s);
 
 /* Every float x and s: IEEE special cases exactly as C's powf, the
- * approximation (wide core on min(|x|, 1/|x|)) elsewhere. */
+ * approximation (fmul core on min(|x|, 1/|x|) and |s|) elsewhere. */
 float fastpowf_total(float x, float s);
 
 /* x^n by the multiply chain the pass emits for small integer exponents

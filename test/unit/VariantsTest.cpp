@@ -143,12 +143,31 @@ TEST(Chain, MatchesPowWithinUlps) {
   EXPECT_EQ(fastpow_chain_f64(0.3, 5), (0.3 * 0.3) * (0.3 * 0.3) * 0.3);
 }
 
+TEST(Chain, EveryDefaultChainWithinNUlps) {
+  // Each squaring doubles the relative error and each multiply adds half an
+  // ulp: x^n by the chain stays within n ulps of pow.
+  for (unsigned N = 1; N < 4096; ++N) {
+    if (chainMultiplies(N) > DefaultMaxChainMultiplies)
+      continue;
+    for (uint32_t B = 0x3F000000; B < k::OneBits; B += 4099) {
+      float X = floatOf(B);
+      double Want = std::pow(double(X), double(N));
+      if (Want < 1e-37) // Below float's normal range.
+        continue;
+      ASSERT_NEAR(fastpow_chain_f32(X, N), Want, Want * N * 0x1p-23) << X << "^" << N;
+    }
+  }
+}
+
 TEST(Chain, CostModel) {
   EXPECT_EQ(chainMultiplies(1), 0u);
   EXPECT_EQ(chainMultiplies(3), 2u);
   EXPECT_EQ(chainMultiplies(8), 3u);
   EXPECT_EQ(chainMultiplies(40), 6u);
   EXPECT_EQ(chainMultiplies(63), 10u);
+  EXPECT_EQ(chainMultiplies(35), 7u); // clang's -ffast-math chain: ours too.
+  EXPECT_LE(chainMultiplies(35), DefaultMaxChainMultiplies);
+  EXPECT_GT(chainMultiplies(255), DefaultMaxChainMultiplies);
 }
 
 TEST(Fmul, ErrorForEveryExponentRange) {

@@ -1,14 +1,11 @@
-//===- tools/bench/Bench.cpp - powf loop with and without -fast-specular ---===//
+//===- tools/bench/Bench.cpp - Every shading row, with and without fastpow ===//
 //
-// Times out[i] = powf(clamp01(in[i]), 6.35f) and the unclamped powf(in[i],
-// 6.35f) over 4096 inputs in [-0.2, 1.2], compiled by clang with and without
-// -fast-specular (guard and total policies), at -O3 and -O3 -march=native,
-// and prints each fast variant's speed-up over the libm build of the same
-// flags, measured in this run.
+// Times each loop of rows.c as compiled plainly (libm), with -fast-specular
+// (fast) and with -fast-specular-policy=total (total), under six flag sets,
+// in one run, and prints every row's speed-up over the plain build of the
+// same flags: libm time / fast time, from the medians of repetitions.
 //
 //===----------------------------------------------------------------------===//
-
-#include "fastpow/fastpow.h"
 
 #include <benchmark/benchmark.h>
 
@@ -18,101 +15,169 @@
 #include <string>
 #include <vector>
 
+struct material {
+  float kd, ks, shininess;
+};
+struct hit {
+  float ndotl, ndoth;
+  const material *m;
+};
+
 extern "C" {
-#define VARIANT(v)                                                             \
-  void v##_specular(float *, const float *, int);                             \
-  void v##_unclamped(float *, const float *, int);
-VARIANT(libm_o3)
-VARIANT(fast_o3)
-VARIANT(total_o3)
-VARIANT(libm_native)
-VARIANT(fast_native)
-VARIANT(total_native)
+#define ROWS(P)                                                                \
+  void P##_clamped(float *, const float *, int);                               \
+  void P##_invariant(float *, const float *, int, float);                      \
+  void P##_below_only(float *, const float *, int);                            \
+  void P##_per_element(float *, const float *, const int *, const float *, int); \
+  void P##_integer(float *, const float *, int);                               \
+  void P##_unknown(float *, const float *, int);                               \
+  void P##_ray_tracer(float *, const hit *, int);
+#define FLAGSETS(X, B)                                                         \
+  X(B##_O3) X(B##_O3_novec) X(B##_native) X(B##_native_novec) X(B##_fastmath)  \
+  X(B##_fastmath_novec)
+FLAGSETS(ROWS, libm)
+FLAGSETS(ROWS, fast)
+FLAGSETS(ROWS, total)
 }
 
 namespace {
 
 constexpr int N = 4096;
 
-const std::vector<float> &inputs() {
-  static const std::vector<float> In = [] {
-    std::vector<float> V(N);
+struct Build {
+  void (*Clamped)(float *, const float *, int);
+  void (*Invariant)(float *, const float *, int, float);
+  void (*BelowOnly)(float *, const float *, int);
+  void (*PerElement)(float *, const float *, const int *, const float *, int);
+  void (*Integer)(float *, const float *, int);
+  void (*Unknown)(float *, const float *, int);
+  void (*RayTracer)(float *, const hit *, int);
+};
+#define BUILD(P)                                                               \
+  Build{P##_clamped, P##_invariant, P##_below_only, P##_per_element,           \
+        P##_integer, P##_unknown, P##_ray_tracer},
+
+const char *const FlagSets[] = {"-O3", "-O3 novec", "-O3 -march=native",
+                                "-O3 -march=native novec",
+                                "-O3 -march=native -ffast-math",
+                                "-O3 -march=native -ffast-math novec"};
+const Build LibmBuilds[] = {FLAGSETS(BUILD, libm)};
+const Build FastBuilds[] = {FLAGSETS(BUILD, fast)};
+const Build TotalBuilds[] = {FLAGSETS(BUILD, total)};
+
+struct Inputs {
+  std::vector<float> Unit, Mixed, Out;
+  std::vector<int> Mat;
+  std::vector<hit> Hits;
+  const float Shininess[8] = {6.35f, 10.5f, 23.7f, 47.3f, 60.0f, 128.0f, 200.5f, 1425.0f};
+  const material Materials[4] = {{0.6f, 0.4f, 10.5f}, {0.5f, 0.5f, 47.3f},
+                                 {0.3f, 0.7f, 255.9f}, {0.1f, 0.9f, 1425.0f}};
+  Inputs() : Unit(N), Mixed(N), Out(N), Mat(N), Hits(N) {
     std::mt19937 Rng(1);
-    std::uniform_real_distribution<float> D(-0.2f, 1.2f); // Some clamping.
-    for (float &X : V)
-      X = D(Rng);
-    return V;
-  }();
+    std::uniform_real_distribution<float> U(0.0f, 1.0f), M(-0.2f, 1.2f), D(-0.3f, 1.0f);
+    for (int I = 0; I < N; ++I) {
+      Unit[I] = U(Rng);
+      Mixed[I] = M(Rng); // 29% outside [0, 1]: the guard's cold path.
+      Mat[I] = int(Rng() % 8);
+      Hits[I] = {D(Rng), D(Rng), &Materials[Rng() % 4]};
+    }
+  }
+};
+Inputs &inputs() {
+  static Inputs In;
   return In;
 }
 
-void runLoop(benchmark::State &State, void (*Loop)(float *, const float *, int)) {
-  std::vector<float> Out(N);
-  for (auto _ : State) {
-    Loop(Out.data(), inputs().data(), N);
-    benchmark::DoNotOptimize(Out.data());
-    benchmark::ClobberMemory();
-  }
-  State.SetItemsProcessed(State.iterations() * N);
+struct Row {
+  const char *Name, *Source;
+  void (*Run)(const Build &, Inputs &);
+};
+const Row Rows[] = {
+    {"clamped", "powf(clamp01(x), 6.35f)",
+     [](const Build &B, Inputs &I) { B.Clamped(I.Out.data(), I.Unit.data(), N); }},
+    {"invariant", "powf(clamp01(x), s), s loop-invariant (23.7)",
+     [](const Build &B, Inputs &I) { B.Invariant(I.Out.data(), I.Unit.data(), N, 23.7f); }},
+    {"below_only", "powf(fmaxf(x, 0), 23.7f), x in [0, 1)",
+     [](const Build &B, Inputs &I) { B.BelowOnly(I.Out.data(), I.Unit.data(), N); }},
+    {"per_element", "powf(clamp01(x), shininess[mat[i]])",
+     [](const Build &B, Inputs &I) {
+       B.PerElement(I.Out.data(), I.Unit.data(), I.Mat.data(), I.Shininess, N);
+     }},
+    {"integer", "powf(fmaxf(x, 0), 35.f)",
+     [](const Build &B, Inputs &I) { B.Integer(I.Out.data(), I.Unit.data(), N); }},
+    {"unknown", "powf(x, 20.3f), x in [0, 1)",
+     [](const Build &B, Inputs &I) { B.Unknown(I.Out.data(), I.Unit.data(), N); }},
+    {"unknown_mixed", "powf(x, 20.3f), 29% of x outside [0, 1]",
+     [](const Build &B, Inputs &I) { B.Unknown(I.Out.data(), I.Mixed.data(), N); }},
+    {"ray_tracer", "one hit at a time, material exponent",
+     [](const Build &B, Inputs &I) { B.RayTracer(I.Out.data(), I.Hits.data(), N); }},
+};
+
+std::string benchName(const Row &R, int Set, const char *Build) {
+  return std::string(R.Name) + "/" + std::to_string(Set) + "/" + Build;
 }
 
-void runtimeReference(float *Out, const float *In, int Count) {
-  uint32_t S16 = fastpow_exponent_to_fixed(6.35f);
-  for (int I = 0; I < Count; ++I)
-    Out[I] = fastpow_fixed(In[I] < 0 ? 0 : In[I] > 1 ? 1 : In[I], S16);
-}
-
-/// Console output as usual, then the ratios of this run's timings.
+/// Console output as usual, then a table of this run's ratios.
 class RatioReporter : public benchmark::ConsoleReporter {
 public:
   void ReportRuns(const std::vector<Run> &Runs) override {
     ConsoleReporter::ReportRuns(Runs);
-    // One time per benchmark: the single run, or the median of repetitions.
     for (const Run &R : Runs) {
-      if (R.error_occurred)
-        continue;
       bool Median = R.run_type == Run::RT_Aggregate && R.aggregate_name == "median";
-      if (R.run_type == Run::RT_Iteration || Median)
-        Seconds[R.run_name.str()] = R.GetAdjustedCPUTime();
+      if (!R.error_occurred && (R.run_type == Run::RT_Iteration || Median))
+        Seconds[R.run_name.function_name] = R.GetAdjustedCPUTime();
     }
   }
   void Finalize() override {
     ConsoleReporter::Finalize();
-    std::printf("\nspeed-up of -fast-specular (libm time / fast time, same run):\n");
-    ratio("clamped, -O3", "libm/O3", "fast/O3");
-    ratio("clamped, -O3 -march=native", "libm/O3-native", "fast/O3-native");
-    ratio("unclamped, guard, -O3", "libm/O3/unclamped", "fast/O3/unclamped");
-    ratio("unclamped, total, -O3", "libm/O3/unclamped", "total/O3/unclamped");
-    ratio("unclamped, total, -O3 -march=native", "libm/O3-native/unclamped",
-          "total/O3-native/unclamped");
-    ratio("runtime reference (scalar call) vs -O3 libm", "libm/O3", "runtime/fastpow_fixed");
+    std::printf("\nSpeed-up of -fast-specular over the plain build of the same flags "
+                "(plain time / fast time, this run; 'total': -fast-specular-policy=total)\n\n");
+    std::printf("| row | libm ns/elt (-O3) |");
+    for (const char *F : FlagSets)
+      std::printf(" %s |", F);
+    std::printf("\n|---|---|");
+    for (size_t I = 0; I < std::size(FlagSets); ++I)
+      std::printf("---|");
+    std::printf("\n");
+    for (const Row &R : Rows)
+      for (const char *Build : {"fast", "total"}) {
+        std::printf("| %s%s | %.2f |", R.Name, Build[0] == 't' ? " (total)" : "",
+                    Seconds[benchName(R, 0, "libm")] / N); // ns per element
+        for (int Set = 0; Set < int(std::size(FlagSets)); ++Set) {
+          double Plain = Seconds[benchName(R, Set, "libm")];
+          double Fast = Seconds[benchName(R, Set, Build)];
+          std::printf(Fast > 0 ? " %.2fx |" : " - |", Plain / Fast);
+        }
+        std::printf("\n");
+      }
   }
 
 private:
-  void ratio(const char *Label, const std::string &Base, const std::string &Fast) {
-    if (Seconds.count(Base) && Seconds.count(Fast) && Seconds[Fast] > 0)
-      std::printf("  %-45s %6.2fx\n", Label, Seconds[Base] / Seconds[Fast]);
-  }
   std::map<std::string, double> Seconds;
 };
 
 } // namespace
 
-BENCHMARK_CAPTURE(runLoop, libm/O3, libm_o3_specular)->Name("libm/O3");
-BENCHMARK_CAPTURE(runLoop, fast/O3, fast_o3_specular)->Name("fast/O3");
-BENCHMARK_CAPTURE(runLoop, libm/O3-native, libm_native_specular)->Name("libm/O3-native");
-BENCHMARK_CAPTURE(runLoop, fast/O3-native, fast_native_specular)->Name("fast/O3-native");
-BENCHMARK_CAPTURE(runLoop, runtime, runtimeReference)->Name("runtime/fastpow_fixed");
-BENCHMARK_CAPTURE(runLoop, u1, libm_o3_unclamped)->Name("libm/O3/unclamped");
-BENCHMARK_CAPTURE(runLoop, u2, fast_o3_unclamped)->Name("fast/O3/unclamped");
-BENCHMARK_CAPTURE(runLoop, u3, total_o3_unclamped)->Name("total/O3/unclamped");
-BENCHMARK_CAPTURE(runLoop, u4, libm_native_unclamped)->Name("libm/O3-native/unclamped");
-BENCHMARK_CAPTURE(runLoop, u5, total_native_unclamped)->Name("total/O3-native/unclamped");
-
 int main(int argc, char **argv) {
   benchmark::Initialize(&argc, argv);
   if (benchmark::ReportUnrecognizedArguments(argc, argv))
     return 1;
+  for (const Row &R : Rows)
+    for (int Set = 0; Set < int(std::size(FlagSets)); ++Set) {
+      const std::pair<const char *, const Build *> Builds[] = {
+          {"libm", &LibmBuilds[Set]}, {"fast", &FastBuilds[Set]}, {"total", &TotalBuilds[Set]}};
+      for (auto [Name, B] : Builds)
+        benchmark::RegisterBenchmark(benchName(R, Set, Name).c_str(),
+                                     [&R, B = B](benchmark::State &State) {
+                                       Inputs &In = inputs();
+                                       for (auto _ : State) {
+                                         R.Run(*B, In);
+                                         benchmark::ClobberMemory();
+                                       }
+                                       State.SetItemsProcessed(State.iterations() * N);
+                                     })
+            ->MinTime(0.02);
+    }
   RatioReporter Reporter;
   benchmark::RunSpecifiedBenchmarks(&Reporter);
   benchmark::Shutdown();

@@ -1,6 +1,6 @@
 ; Small integer exponents: a multiply chain is cheaper and more exact than
 ; the datapath, and valid for every base, so no guard (cost model:
-; at most max-chain multiplies, 6 by default).
+; at most max-chain multiplies, 12 by default).
 ; RUN: %fastpow-opt -passes=fastpow -pass-remarks=fastpow -S %s 2>%t.remarks | FileCheck %s
 ; RUN: FileCheck --check-prefix=REMARK %s < %t.remarks
 ; RUN: %fastpow-opt -passes='fastpow<max-chain=0>' -S %s | FileCheck %s --check-prefix=NOCHAIN
@@ -27,14 +27,26 @@ define float @pow40_fast(float %x) {
   ret float %r
 }
 
-; 63 needs 10 multiplies: the datapath instead (here with a clamp).
-; CHECK-LABEL: @pow63(
+; 35 needs 7 (five squarings, two multiplies): the chain clang itself
+; builds under -ffast-math, never a guarded datapath.
+; CHECK-LABEL: @powi35_fast(
+; CHECK-NOT:   fastpow.in.domain
+; CHECK-COUNT-7: fmul fast float
 ; CHECK-NOT:   fmul
-; CHECK:       %fastpow.product = fmul float %{{.*}}, 6.300000e+01
-define float @pow63(float %x) {
+define float @powi35_fast(float %x) {
+  %c = call float @llvm.maxnum.f32(float %x, float 0.0)
+  %r = call fast float @llvm.powi.f32.i32(float %c, i32 35)
+  ret float %r
+}
+
+; 255 needs 14 multiplies: the datapath instead (here with a clamp).
+; CHECK-LABEL: @pow255(
+; CHECK-NOT:   fmul
+; CHECK:       %fastpow.product = fmul float %{{.*}}, 2.550000e+02
+define float @pow255(float %x) {
   %lo = call float @llvm.minnum.f32(float %x, float 1.0)
   %c = call float @llvm.maxnum.f32(float %lo, float 0.0)
-  %r = call float @llvm.pow.f32(float %c, float 63.0)
+  %r = call float @llvm.pow.f32(float %c, float 255.0)
   ret float %r
 }
 

@@ -1,7 +1,7 @@
 ; double pow is computed in single precision only when the user allows it:
 ; -fast-specular-double (fastpow<double>), or afn on the call.
 ; RUN: %fastpow-opt -passes=fastpow -S %s | FileCheck %s --check-prefix=DEFAULT
-; RUN: %fastpow-opt -passes='fastpow<double>' -S %s | FileCheck %s
+; RUN: %fastpow-opt -passes='fastpow<double;no-cost-model>' -S %s | FileCheck %s
 
 ; DEFAULT-LABEL: @clamped(
 ; DEFAULT:       call double @pow(

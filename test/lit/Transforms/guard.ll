@@ -7,7 +7,7 @@
 ; A second run leaves the cold call alone: one guard, one call.
 ; RUN: %fastpow-opt -passes='fastpow,fastpow' -S %s | FileCheck %s --check-prefix=TWICE
 ; The paper's 8.16 core checks a run-time exponent against 256 too.
-; RUN: %fastpow-opt -passes='fastpow<variant=paper>' -pass-remarks=fastpow -S %s 2>%t.paper | FileCheck %s --check-prefix=PAPER
+; RUN: %fastpow-opt -passes='fastpow<variant=paper;no-cost-model>' -pass-remarks=fastpow -S %s 2>%t.paper | FileCheck %s --check-prefix=PAPER
 ; RUN: FileCheck --check-prefix=PAPER-REMARK %s < %t.paper
 
 ; Clamped from below only (std::max(0.f, d)): only x <= 1 is checked.

@@ -88,7 +88,7 @@ declare float @powf(float, float)
 
 ; CHECK: attributes #[[NOBUILTIN]] = { nobuiltin }
 
-; RUN: %fastpow-opt -passes='fastpow<policy=total>' -S %s | FileCheck %s --check-prefix=TOTAL
+; RUN: %fastpow-opt -passes='fastpow<policy=total;no-cost-model>' -S %s | FileCheck %s --check-prefix=TOTAL
 ; Under policy=total only the exponents that policy covers change.
 ; TOTAL-LABEL: @exponent_out_of_range(
 ; TOTAL-NOT:   call float @llvm.pow.f32

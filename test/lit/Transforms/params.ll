@@ -2,9 +2,9 @@
 ; RUN: not %fastpow-opt -passes='fastpow<policy=bogus>' -disable-output %s 2>&1 | FileCheck %s --check-prefix=POLICY
 ; RUN: not %fastpow-opt -passes='fastpow<max-chain=x>' -disable-output %s 2>&1 | FileCheck %s --check-prefix=CHAIN
 ; RUN: not %fastpow-opt -passes='fastpow<frobnicate>' -disable-output %s 2>&1 | FileCheck %s --check-prefix=UNKNOWN
-; RUN: %fastpow-opt -passes='fastpow<policy=total;double;max-chain=3;no-missed-remarks>' -disable-output %s
+; RUN: %fastpow-opt -passes='fastpow<policy=total;double;max-chain=3;no-missed-remarks;no-cost-model>' -disable-output %s
 
-; POLICY:  fastpow: invalid fastpow pass parameter 'bogus': unknown policy (expected policy=guard|total|leave, variant=fmul|paper, double, no-double, max-chain=N, opt-in-only, no-missed-remarks)
+; POLICY:  fastpow: invalid fastpow pass parameter 'bogus': unknown policy (expected policy=guard|total|leave, variant=fmul|paper, double, no-double, max-chain=N, opt-in-only, no-missed-remarks, no-cost-model)
 ; CHAIN:   fastpow: invalid fastpow pass parameter 'x': not a number of multiplies in 0..64
 ; UNKNOWN: fastpow: invalid fastpow pass parameter 'frobnicate': unknown parameter
 

@@ -3,13 +3,13 @@
 ; n << 16; run-time ones are range-checked (unsigned n < 256).
 ; RUN: %fastpow-opt -passes='fastpow<variant=paper>' -S %s | FileCheck %s
 
-; CHECK-LABEL: @const100(
-; CHECK:       mul nuw i64 %{{.*}}, 6553600
+; CHECK-LABEL: @const255(
+; CHECK:       mul nuw i64 %{{.*}}, 16711680
 ; CHECK-NOT:   call {{.*}}pow
-define float @const100(float %x) {
+define float @const255(float %x) {
   %lo = call float @llvm.minnum.f32(float %x, float 1.0)
   %c = call float @llvm.maxnum.f32(float %lo, float 0.0)
-  %r = call float @llvm.powi.f32.i32(float %c, i32 100)
+  %r = call float @llvm.powi.f32.i32(float %c, i32 255)
   ret float %r
 }
 

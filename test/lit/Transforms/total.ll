@@ -1,6 +1,6 @@
 ; policy=total: branch-free for every input, with only the special-case
 ; handling the base's range leaves open.
-; RUN: %fastpow-opt -passes='fastpow<policy=total>' -pass-remarks=fastpow -S %s 2>%t.remarks | FileCheck %s
+; RUN: %fastpow-opt -passes='fastpow<policy=total;no-cost-model>' -pass-remarks=fastpow -S %s 2>%t.remarks | FileCheck %s
 ; RUN: FileCheck --check-prefix=REMARK %s < %t.remarks
 
 ; Nothing known: reciprocal for |x| > 1, the sign of negative bases (NaN for
@@ -10,7 +10,7 @@
 ; CHECK-NOT:   br
 ; CHECK-NOT:   call float @powf
 ; CHECK:       fdiv float 1.000000e+00
-; CHECK:       mul nuw i64 %{{.*}}, 416154
+; CHECK:       fmul float %{{.*}}, 0x4019666660000000
 ; CHECK:       fdiv float 1.000000e+00
 ; CHECK:       select i1 %{{.*}}, i32 2143289344
 ; CHECK:       ret float
@@ -47,7 +47,11 @@ define float @proven(float %x) {
 ; CHECK-LABEL: @runtime(
 ; CHECK-NOT:   br
 ; CHECK:       %fastpow.s = bitcast float %s to i32
-; CHECK:       mul nuw i64 %{{.*}}, %{{.*}}
+; |s| multiplies the log as it is: no exponent register, no 64-bit multiply.
+; CHECK:       %[[ABS:.*]] = and i32 %fastpow.s, 2147483647
+; CHECK-NOT:   mul {{.*}}i64
+; CHECK:       %[[SABS:.*]] = bitcast i32 %[[ABS]] to float
+; CHECK:       fmul float %{{.*}}, %[[SABS]]
 ; CHECK:       ret float
 define float @runtime(float %x, float %s) {
   %r = call float @powf(float %x, float %s)
