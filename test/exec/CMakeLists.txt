@@ -1,22 +1,24 @@
 # Execution test: kernels compiled by clang with the plugin, with and without
-# -fast-specular, linked against the runtime reference.
+# -fast-specular, linked against the runtime reference. The cost model is off
+# here: this test proves the emitted code's bits wherever the pass may emit
+# it (cost.ll and the benchmark show where it chooses to).
 set(dir ${CMAKE_CURRENT_SOURCE_DIR})
 set(out ${CMAKE_CURRENT_BINARY_DIR})
 fastpow_compile_kernel(OUTPUT ${out}/kernels_fast.o SOURCE ${dir}/kernels.c
-  PREFIX fast FLAGS -O2 -mllvm -fast-specular -mllvm -fast-specular-double)
+  PREFIX fast FLAGS -O2 -mllvm -fast-specular -mllvm -fast-specular-cost-model=false -mllvm -fast-specular-double)
 fastpow_compile_kernel(OUTPUT ${out}/kernels_paper.o SOURCE ${dir}/kernels.c
-  PREFIX paper FLAGS -O2 -mllvm -fast-specular -mllvm -fast-specular-double
+  PREFIX paper FLAGS -O2 -mllvm -fast-specular -mllvm -fast-specular-cost-model=false -mllvm -fast-specular-double
   -mllvm -fast-specular-variant=paper)
 fastpow_compile_kernel(OUTPUT ${out}/kernels_libm.o SOURCE ${dir}/kernels.c
   PREFIX libm FLAGS -O2)
 fastpow_compile_kernel(OUTPUT ${out}/kernels_std_fast.o SOURCE ${dir}/kernels_std.cpp
-  PREFIX fast FLAGS -O2 -mllvm -fast-specular)
+  PREFIX fast FLAGS -O2 -mllvm -fast-specular -mllvm -fast-specular-cost-model=false)
 fastpow_compile_kernel(OUTPUT ${out}/kernels_std_paper.o SOURCE ${dir}/kernels_std.cpp
-  PREFIX paper FLAGS -O2 -mllvm -fast-specular -mllvm -fast-specular-variant=paper)
+  PREFIX paper FLAGS -O2 -mllvm -fast-specular -mllvm -fast-specular-cost-model=false -mllvm -fast-specular-variant=paper)
 fastpow_compile_kernel(OUTPUT ${out}/kernels_std_libm.o SOURCE ${dir}/kernels_std.cpp
   PREFIX libm FLAGS -O2)
 fastpow_compile_kernel(OUTPUT ${out}/kernels_total_fast.o SOURCE ${dir}/kernels_total.c
-  PREFIX fast FLAGS -O2 -mllvm -fast-specular -mllvm -fast-specular-policy=total)
+  PREFIX fast FLAGS -O2 -mllvm -fast-specular -mllvm -fast-specular-cost-model=false -mllvm -fast-specular-policy=total)
 add_executable(fastpow_exec_test ExecTest.cpp
   ${out}/kernels_fast.o ${out}/kernels_paper.o ${out}/kernels_libm.o
   ${out}/kernels_std_fast.o ${out}/kernels_std_paper.o ${out}/kernels_std_libm.o

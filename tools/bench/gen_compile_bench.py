@@ -1,0 +1,82 @@
+#!/usr/bin/env python3
+"""Compile-time benchmark: a generated C file of many small shading functions,
+each with two pow calls in a loop, compiled at -O2 with and without
+-fast-specular. Prints the compile-time and .text-size ratios.
+
+usage: gen_compile_bench.py --clang CLANG --plugin-flags "FLAGS" [--functions N]
+"""
+import argparse
+import os
+import shlex
+import subprocess
+import sys
+import tempfile
+import time
+
+# Each function mixes the forms a shader writes: a clamped base, one bounded
+# below only, constant and per-material exponents.
+TEMPLATE = """
+void shade_{i}(float *restrict out, const float *restrict nh, const float *restrict nl,
+               const struct material *m, int n) {{
+  for (int i = 0; i < n; ++i) {{
+    float spec = powf(fmaxf(nh[i], 0.f), {s1}f);
+    float rim = powf(fminf(fmaxf(nl[i], 0.f), 1.f), m->shininess);
+    out[i] = m->kd * fmaxf(nl[i], 0.f) + m->ks * spec + rim;
+  }}
+}}
+"""
+
+
+def generate(path, count):
+    with open(path, "w") as f:
+        f.write("#include <math.h>\nstruct material { float kd, ks, shininess; };\n")
+        for i in range(count):
+            f.write(TEMPLATE.format(i=i, s1=6.35 + (i % 50) * 1.7))
+
+
+def compile_once(clang, flags, src, obj):
+    start = time.perf_counter()
+    subprocess.run([clang, "-O2", "-c", src, "-o", obj] + flags, check=True)
+    return time.perf_counter() - start
+
+
+def text_size(obj):
+    out = subprocess.run(["size", "-A", obj], check=True, capture_output=True, text=True).stdout
+    for line in out.splitlines():
+        parts = line.split()
+        if parts and parts[0] == ".text":
+            return int(parts[1])
+    return 0
+
+
+def main():
+    ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    ap.add_argument("--clang", required=True)
+    ap.add_argument("--plugin-flags", required=True,
+                    help="how clang loads the plugin, e.g. -fpass-plugin=libFastpow.so")
+    ap.add_argument("--functions", type=int, default=2000)
+    ap.add_argument("--repeat", type=int, default=3, help="best of N compiles")
+    args = ap.parse_args()
+    plugin = shlex.split(args.plugin_flags)
+    with tempfile.TemporaryDirectory() as tmp:
+        src = os.path.join(tmp, "gen.c")
+        generate(src, args.functions)
+        plain_obj, fast_obj = os.path.join(tmp, "plain.o"), os.path.join(tmp, "fast.o")
+        runs = {"plain": [], "loaded": [], "fast": []}
+        for _ in range(args.repeat):
+            runs["plain"].append(compile_once(args.clang, [], src, plain_obj))
+            runs["loaded"].append(compile_once(args.clang, plugin, src, plain_obj))
+            runs["fast"].append(compile_once(args.clang, plugin + ["-mllvm", "-fast-specular"],
+                                             src, fast_obj))
+        best = {k: min(v) for k, v in runs.items()}
+        plain_text, fast_text = text_size(plain_obj), text_size(fast_obj)
+    print(f"{args.functions} functions, 2 pow calls each, -O2, best of {args.repeat}:")
+    print(f"  plain {best['plain']:.2f} s; plugin loaded, off {best['loaded']:.2f} s; "
+          f"-fast-specular {best['fast']:.2f} s")
+    print(f"  compile time: {best['fast'] / best['plain']:.2f}x the plain build")
+    print(f"  .text: {plain_text} -> {fast_text} bytes ({fast_text / plain_text:.2f}x)")
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())
