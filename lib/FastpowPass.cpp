@@ -116,7 +116,7 @@ SmallVector<StringRef, 8> leftOut(const Plan &Pl) {
 }
 
 void reportTransformed(OptimizationRemarkEmitter &ORE, const PowCall &P,
-                       const Plan &Pl, const LoopInfo &LI) {
+                       const Plan &Pl, bool InLoop) {
   ORE.emit([&] {
     OptimizationRemark R(DEBUG_TYPE, "Transformed", P.Call);
     R << "replaced '" << ore::NV("Callee", P.Name) << "' (lowering "
@@ -131,7 +131,7 @@ void reportTransformed(OptimizationRemarkEmitter &ORE, const PowCall &P,
     if (!Omitted.empty())
       R << "; left out: " << ore::NV("LeftOut", join(Omitted, ", "));
     R << ")";
-    if (Pl.guarded() && LI.getLoopFor(P.Call->getParent()))
+    if (Pl.guarded() && InLoop)
       R << ". In a loop the cold call stays vectorizable: a vectorized loop "
            "checks each vector once and calls '"
         << P.Name << "' only for the lanes outside the domain";
@@ -172,7 +172,12 @@ PreservedAnalyses FastpowPass::run(Function &F, FunctionAnalysisManager &FAM) {
 
   // Plan and report every call before changing the IR: guards split blocks,
   // which would leave the analyses the planner and the remarks read stale.
-  SmallVector<std::pair<PowCall, Plan>, 8> Lowerings;
+  struct Lowering {
+    PowCall P;
+    Plan Pl;
+    bool InLoop; // Read before any guard splits a block (LoopInfo goes stale).
+  };
+  SmallVector<Lowering, 8> Lowerings;
   auto &TTI = FAM.getResult<TargetIRAnalysis>(F);
   for (const PowCall &P : Calls) {
     bool InLoop = LI.getLoopFor(P.Call->getParent()) != nullptr;
@@ -186,14 +191,14 @@ PreservedAnalyses FastpowPass::run(Function &F, FunctionAnalysisManager &FAM) {
         });
       continue;
     }
-    reportTransformed(ORE, P, D.P, LI);
-    Lowerings.emplace_back(P, D.P);
+    reportTransformed(ORE, P, D.P, InLoop);
+    Lowerings.push_back({P, D.P, InLoop});
   }
 
   bool ChangedCFG = false;
-  for (auto &[P, Pl] : Lowerings) {
-    ChangedCFG |= Pl.guarded();
-    lowerPow(P, Pl, LI.getLoopFor(P.Call->getParent()) != nullptr);
+  for (const Lowering &L : Lowerings) {
+    ChangedCFG |= L.Pl.guarded();
+    lowerPow(L.P, L.Pl, L.InLoop);
   }
   bool Changed = !Lowerings.empty();
   if (!Changed)

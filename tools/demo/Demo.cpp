@@ -7,6 +7,8 @@
 //
 //===----------------------------------------------------------------------===//
 
+#include "fastpow/Chain.h"
+
 #include <algorithm>
 #include <chrono>
 #include <cmath>
@@ -71,13 +73,18 @@ int main() {
               "max |spec err|", "max 8-bit diff", "PSNR dB", "speed-up");
   struct Variant {
     float Shininess;
-    const char *Lowering;
     ShadeFn Fast, Libm;
+    // What the pass makes of this exponent (its chain rule, Chain.h).
+    const char *lowering() const {
+      bool Chain = Shininess == std::floor(Shininess) &&
+                   fastpow::chainMultiplies(unsigned(Shininess)) <=
+                       fastpow::DefaultMaxChainMultiplies;
+      return Chain ? "multiply chain" : "Fastpow";
+    }
   };
-  for (const Variant &V :
-       {Variant{10.f, "multiply chain", fast_shade10, libm_shade10},
-        Variant{10.5f, "Fastpow", fast_shade10_5, libm_shade10_5},
-        Variant{60.f, "Fastpow", fast_shade60, libm_shade60}}) {
+  for (const Variant &V : {Variant{10.f, fast_shade10, libm_shade10},
+                           Variant{10.5f, fast_shade10_5, libm_shade10_5},
+                           Variant{60.f, fast_shade60, libm_shade60}}) {
     float Shininess = V.Shininess;
     std::vector<float> Fast(S.Pixels), Libm(S.Pixels);
     double TFast = medianSeconds(V.Fast, S, Fast);
@@ -93,7 +100,7 @@ int main() {
     }
     double Mse = SqErr / S.Pixels;
     double Psnr = Mse == 0 ? INFINITY : 10 * std::log10(255.0 * 255.0 / Mse);
-    std::printf("%-6g %-15s %-15.6f %-15d %-9.2f %.2fx\n", Shininess, V.Lowering,
+    std::printf("%-6g %-15s %-15.6f %-15d %-9.2f %.2fx\n", Shininess, V.lowering(),
                 MaxErr, MaxDiff, Psnr, TLibm / TFast);
   }
   std::printf("(paper: max error 0.019217, PSNR above 40 dB; speed-up is libm "

@@ -15,13 +15,6 @@ target triple = "x86_64-unknown-linux-gnu"
 ; WIDE-LABEL: @below_only(
 ; WIDE:       fastpow.libcall:
 ; WIDE-NEXT:  %{{.*}} = call float @fastpow.cold.powf(float %c, float 0x4037B33340000000) #[[ATTR:[0-9]+]]
-; WIDE:       define internal float @fastpow.cold.powf(float %0, float %1) #[[WRAPPER:[0-9]+]] {
-; WIDE-NEXT:  %3 = call float @powf(float %0, float %1), !fastpow.cold
-; WIDE-NEXT:  ret float %3
-; WIDE:       declare <4 x float> @fastpow.cold.powf.M4(<4 x float>, <4 x float>, <4 x i1>)
-; WIDE:       attributes #[[WRAPPER]] = { noinline nounwind memory(none) "fastpow-cold-wrapper" }
-; WIDE:       attributes #[[ATTR]] = { "vector-function-abi-variant"="_ZGV_LLVM_M2vv_fastpow.cold.powf(fastpow.cold.powf.M2),_ZGV_LLVM_M4vv_fastpow.cold.powf(fastpow.cold.powf.M4),
-
 ; CHECK-LABEL: @below_only(
 ; CHECK:       vector.body:
 ; CHECK:       %[[OUT:.*]] = {{fcmp ugt <4 x float>|xor <4 x i1>}}
@@ -58,6 +51,42 @@ body:
 exit:
   ret void
 }
+
+; Two guards in one loop: both cold calls are widened (the second one's
+; block was split by the first guard, so the loop test must come before).
+; WIDE-LABEL: @two_guards(
+; WIDE:       call float @fastpow.cold.powf.{{[0-9]+}}(float %c, float 0x4019666660000000)
+; WIDE:       call float @fastpow.cold.powf.{{[0-9]+}}(float %d, float 7.500000e+00)
+; CHECK-LABEL: @two_guards(
+; CHECK:       vector.body:
+; CHECK-COUNT-2: call i1 @llvm.vector.reduce.or.v4i1
+define void @two_guards(ptr noalias %out, ptr noalias %in, i64 %n) {
+entry:
+  br label %body
+body:
+  %i = phi i64 [ 0, %entry ], [ %next, %body ]
+  %p = getelementptr float, ptr %in, i64 %i
+  %x = load float, ptr %p
+  %c = call float @llvm.maxnum.f32(float %x, float 0.0)
+  %r1 = call float @powf(float %c, float 0x4019666660000000)
+  %d = call float @llvm.maxnum.f32(float %r1, float 0.5)
+  %r2 = call float @powf(float %d, float 7.5)
+  %q = getelementptr float, ptr %out, i64 %i
+  store float %r2, ptr %q
+  %next = add i64 %i, 1
+  %done = icmp eq i64 %next, %n
+  br i1 %done, label %exit, label %body
+exit:
+  ret void
+}
+
+; The wrapper is the original call; its variants are only declared.
+; WIDE:       define internal float @fastpow.cold.powf(float %0, float %1) #[[WRAPPER:[0-9]+]] {
+; WIDE-NEXT:  %3 = call float @powf(float %0, float %1), !fastpow.cold
+; WIDE-NEXT:  ret float %3
+; WIDE:       declare <4 x float> @fastpow.cold.powf.M4(<4 x float>, <4 x float>, <4 x i1>)
+; WIDE:       attributes #[[WRAPPER]] = { noinline nounwind memory(none) "fastpow-cold-wrapper" }
+; WIDE:       attributes #[[ATTR]] = { "vector-function-abi-variant"="_ZGV_LLVM_M2vv_fastpow.cold.powf(fastpow.cold.powf.M2),_ZGV_LLVM_M4vv_fastpow.cold.powf(fastpow.cold.powf.M4),
 
 declare float @powf(float, float) nounwind
 declare float @llvm.maxnum.f32(float, float)
