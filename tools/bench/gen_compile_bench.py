@@ -3,7 +3,8 @@
 each with two pow calls in a loop, compiled at -O2 with and without
 -fast-specular. Prints the compile-time and .text-size ratios.
 
-usage: gen_compile_bench.py --clang CLANG --plugin-flags "FLAGS" [--functions N]
+usage: gen_compile_bench.py --clang CLANG --plugin-flags="FLAGS" [--functions N]
+                            [--repeat N] [--flags="-O2 ..."]
 """
 import argparse
 import os
@@ -36,7 +37,7 @@ def generate(path, count):
 
 def compile_once(clang, flags, src, obj):
     start = time.perf_counter()
-    subprocess.run([clang, "-O2", "-c", src, "-o", obj] + flags, check=True)
+    subprocess.run([clang, "-c", src, "-o", obj] + flags, check=True)
     return time.perf_counter() - start
 
 
@@ -56,21 +57,23 @@ def main():
                     help="how clang loads the plugin, e.g. -fpass-plugin=libFastpow.so")
     ap.add_argument("--functions", type=int, default=2000)
     ap.add_argument("--repeat", type=int, default=3, help="best of N compiles")
+    ap.add_argument("--flags", default="-O2", help="the build's own flags (default -O2)")
     args = ap.parse_args()
     plugin = shlex.split(args.plugin_flags)
+    base = shlex.split(args.flags)
     with tempfile.TemporaryDirectory() as tmp:
         src = os.path.join(tmp, "gen.c")
         generate(src, args.functions)
         plain_obj, fast_obj = os.path.join(tmp, "plain.o"), os.path.join(tmp, "fast.o")
         runs = {"plain": [], "loaded": [], "fast": []}
         for _ in range(args.repeat):
-            runs["plain"].append(compile_once(args.clang, [], src, plain_obj))
-            runs["loaded"].append(compile_once(args.clang, plugin, src, plain_obj))
-            runs["fast"].append(compile_once(args.clang, plugin + ["-mllvm", "-fast-specular"],
+            runs["plain"].append(compile_once(args.clang, base, src, plain_obj))
+            runs["loaded"].append(compile_once(args.clang, base + plugin, src, plain_obj))
+            runs["fast"].append(compile_once(args.clang, base + plugin + ["-mllvm", "-fast-specular"],
                                              src, fast_obj))
         best = {k: min(v) for k, v in runs.items()}
         plain_text, fast_text = text_size(plain_obj), text_size(fast_obj)
-    print(f"{args.functions} functions, 2 pow calls each, -O2, best of {args.repeat}:")
+    print(f"{args.functions} functions, 2 pow calls each, {args.flags}, best of {args.repeat}:")
     print(f"  plain {best['plain']:.2f} s; plugin loaded, off {best['loaded']:.2f} s; "
           f"-fast-specular {best['fast']:.2f} s")
     print(f"  compile time: {best['fast'] / best['plain']:.2f}x the plain build")
