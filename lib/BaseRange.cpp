@@ -310,9 +310,16 @@ FPRange RangeWalk::rangeOfInstruction(const Instruction *I,
     return roundTo(product(Op(0), Op(1)), Ty);
   case Instruction::FPTrunc:
     return roundTo(Op(0), Ty);
-  case Instruction::FPExt: { // Exact; no narrower value is subnormal wider.
+  case Instruction::FPExt: {
+    // Exact. A narrower format's value is normal in float only when that
+    // format's smallest normal is itself normal in float: half's (2^-14)
+    // is, bfloat's (2^-126, float's own exponent range) is not.
     FPRange R = Op(0);
-    R.KnownNotSubnormal = true;
+    const fltSemantics &From =
+        I->getOperand(0)->getType()->getScalarType()->getFltSemantics();
+    if (APFloat::semanticsMinExponent(From) - 1 >=
+        APFloat::semanticsMinExponent(APFloat::IEEEsingle()))
+      R.KnownNotSubnormal = true;
     return R;
   }
   case Instruction::ExtractElement:

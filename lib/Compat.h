@@ -63,44 +63,30 @@ inline bool isMinNumLike(llvm::Intrinsic::ID ID) {
   return ID == llvm::Intrinsic::minnum;
 }
 
-/// The early-simplification extension point gained an LTO-phase argument in
-/// LLVM 20.
-inline void registerEarlySimplification(
-    llvm::PassBuilder &PB,
-    std::function<void(llvm::ModulePassManager &, llvm::OptimizationLevel)>
-        Callback) {
-#if LLVM_VERSION_MAJOR >= 20
-  PB.registerPipelineEarlySimplificationEPCallback(
-      [Callback](llvm::ModulePassManager &MPM, llvm::OptimizationLevel Level,
-                 llvm::ThinOrFullLTOPhase) { Callback(MPM, Level); });
-#else
-  PB.registerPipelineEarlySimplificationEPCallback(Callback);
-#endif
-}
-
-/// The optimizer's first and last extension points gained an LTO-phase
-/// argument in LLVM 20.
+/// The module-level extension points fastpow uses gained an LTO-phase
+/// argument in LLVM 20; the plugin's callbacks ignore it.
 using ModuleCallback =
     std::function<void(llvm::ModulePassManager &, llvm::OptimizationLevel)>;
 
-inline void registerOptimizerEarly(llvm::PassBuilder &PB, ModuleCallback Callback) {
 #if LLVM_VERSION_MAJOR >= 20
-  PB.registerOptimizerEarlyEPCallback(
-      [Callback](llvm::ModulePassManager &MPM, llvm::OptimizationLevel Level,
-                 llvm::ThinOrFullLTOPhase) { Callback(MPM, Level); });
+inline auto ignoringPhase(ModuleCallback Callback) {
+  return [Callback](llvm::ModulePassManager &MPM, llvm::OptimizationLevel Level,
+                    llvm::ThinOrFullLTOPhase) { Callback(MPM, Level); };
+}
 #else
-  PB.registerOptimizerEarlyEPCallback(Callback);
+inline ModuleCallback ignoringPhase(ModuleCallback Callback) { return Callback; }
 #endif
+
+inline void registerEarlySimplification(llvm::PassBuilder &PB, ModuleCallback Callback) {
+  PB.registerPipelineEarlySimplificationEPCallback(ignoringPhase(Callback));
+}
+
+inline void registerOptimizerEarly(llvm::PassBuilder &PB, ModuleCallback Callback) {
+  PB.registerOptimizerEarlyEPCallback(ignoringPhase(Callback));
 }
 
 inline void registerOptimizerLast(llvm::PassBuilder &PB, ModuleCallback Callback) {
-#if LLVM_VERSION_MAJOR >= 20
-  PB.registerOptimizerLastEPCallback(
-      [Callback](llvm::ModulePassManager &MPM, llvm::OptimizationLevel Level,
-                 llvm::ThinOrFullLTOPhase) { Callback(MPM, Level); });
-#else
-  PB.registerOptimizerLastEPCallback(Callback);
-#endif
+  PB.registerOptimizerLastEPCallback(ignoringPhase(Callback));
 }
 
 /// An InstructionCost as a number (invalid: infinite); LLVM 22 dropped the

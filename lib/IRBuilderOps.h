@@ -94,6 +94,7 @@ public:
   Bool realIsZero(Real A) {
     return B.CreateFCmpOEQ(A, llvm::ConstantFP::get(A->getType(), 0.0));
   }
+  Bool bitsAreZero(Word A) { return realIsZero(bitsToReal(A)); }
   Word recipBits(Word A) {
     llvm::Value *One = llvm::ConstantFP::get(floatTy(), 1.0);
     return B.CreateBitCast(B.CreateFDiv(One, B.CreateBitCast(A, floatTy())),

@@ -150,7 +150,9 @@ Value *emitFastPath(IRBuilderBase &B, const PowCall &P, const Plan &Pl) {
 /// True where the fast path's domain holds: each check the facts did not
 /// settle, over every lane of a vector call.
 Value *emitGuardCondition(IRBuilderBase &B, const PowCall &P, const Plan &Pl) {
-  Value *X = P.base();
+  // A poison operand made the call's result poison; branching on it would
+  // be immediate UB, so the checks read frozen copies.
+  Value *X = B.CreateFreeze(P.base());
   SmallVector<Value *, 4> Checks;
   if (Pl.GuardLow) { // Sign bit clear: +0 and up (and NaNs, see GuardNaN).
     Type *IntTy = X->getType()->getScalarType()->isDoubleTy() ? B.getInt64Ty()
@@ -163,7 +165,7 @@ Value *emitGuardCondition(IRBuilderBase &B, const PowCall &P, const Plan &Pl) {
   if (Pl.GuardNaN)
     Checks.push_back(B.CreateFCmpORD(X, X));
   if (Pl.GuardExponent) {
-    Value *S = P.exponent();
+    Value *S = B.CreateFreeze(P.exponent());
     if (S->getType()->isIntOrIntVectorTy() && Pl.Mul == Multiplier::Fmul) {
       Checks.push_back(B.CreateICmpSGE(S, ConstantInt::get(S->getType(), 0)));
     } else if (S->getType()->isIntOrIntVectorTy()) {

@@ -111,6 +111,12 @@ Decision planPow(const PowCall &P, const TargetLibraryInfo &TLI,
     return Decision::leave("UnsupportedType",
                            "only float and double pow are transformed");
 
+  // powi's exponent is one integer for every lane (LangRef); a vector of
+  // them passes the verifier but is no powi this pass (or LLVM) lowers.
+  if (P.hasIntegerExponent() && P.exponent()->getType()->isVectorTy())
+    return Decision::leave("UnsupportedType",
+                           "powi with a vector exponent is not supported");
+
   Plan Pl;
   Pl.IsDouble = Elt->isDoubleTy();
   FastMathFlags FMF = cast<FPMathOperator>(P.Call)->getFastMathFlags();
@@ -124,7 +130,10 @@ Decision planPow(const PowCall &P, const TargetLibraryInfo &TLI,
       Pl.How = Strategy::FoldToOne;
       return Decision::take(Pl);
     }
-    if (*S >= 1 && *S < 4294967296.0 && std::floor(*S) == *S &&
+    // x^1 and x^2 are exact (LLVM itself makes x * x of pow(x, 2)); longer
+    // chains round, which double calls allow only with permission.
+    bool ChainAllowed = !Pl.IsDouble || *S <= 2 || Opts.AllowDouble || FMF.approxFunc();
+    if (ChainAllowed && *S >= 1 && *S < 4294967296.0 && std::floor(*S) == *S &&
         chainMultiplies(unsigned(*S)) <= Opts.MaxChainMultiplies) {
       Pl.How = Strategy::Chain;
       Pl.ChainN = unsigned(*S);
@@ -196,13 +205,14 @@ Decision planPow(const PowCall &P, const TargetLibraryInfo &TLI,
     Base.MayBeNaN = false;
   }
 
-  // With s >= 1 a zero or subnormal base has s * -log2(x) >= 126 even
-  // without the renormalization (-log2 of the raw bits is at least 126):
-  // the datapath underflows to +0 for them as the full one does.
+  // With s >= 1 a subnormal base has s * -log2(x) >= 126 even without the
+  // renormalization (-log2 of the raw bits is at least 126): the datapath
+  // underflows to +0 for it as the full one does. (Zero would too, but its
+  // case stays: it is what keeps -0 safe, see saturate.)
   bool AtLeastOne = S && (Fmul ? float(*S) >= 1.0f : Pl.Fixed >= (1u << 16));
   SiteFacts &F = Pl.Facts;
   F.BaseMayBeSubnormal = Base.mayBeSubnormal() && !AtLeastOne;
-  F.BaseMayBeZero = Base.mayBeZero() && !AtLeastOne;
+  F.BaseMayBeZero = Base.mayBeZero();
   F.BaseMayBeOne = Base.mayBeOne();
   F.ExponentMayBeZero = !S; // A positive constant is never 0 in the register.
   return costed(P, Pl, TTI, InLoop, Opts.UseCostModel);

@@ -25,7 +25,7 @@ struct PowCall {
   bool IsIntrinsic;      // llvm.pow.* or llvm.powi.* rather than a libcall.
   llvm::StringRef Name;  // "llvm.pow.f32", "powf", ...
   bool hasIntegerExponent() const {
-    return exponent()->getType()->isIntegerTy();
+    return exponent()->getType()->isIntOrIntVectorTy();
   }
   llvm::Value *base() const { return Call->getArgOperand(0); }
   llvm::Value *exponent() const { return Call->getArgOperand(1); }

@@ -15,7 +15,8 @@
 // uses a float type Real: toReal (signed int to float, rounded to nearest),
 // fmul, minReal(a, c) (a < c ? a : c, so c for a NaN a), truncToWord (float
 // to signed int, toward zero; only ever given values in [0, 2^31)),
-// realIsZero, bitsToReal, and litReal.
+// realIsZero, bitsAreZero (the float the bits encode is +-0), bitsToReal,
+// and litReal.
 // Arithmetic wraps
 // modulo 2^32 (2^64 for Wide), shift amounts are always below the width.
 //
@@ -200,7 +201,10 @@ typename Ops::Word powOfNegLogFmul(Ops &O, typename Ops::Word NegLog,
 
 /// Saturation (Section IV): x = 1 gives 1, x = 0 gives 0, s = 0 gives 1, in
 /// increasing precedence (so 0^0 = 1). The tests are callables, built only
-/// where the facts leave the case open.
+/// where the facts leave the case open. x = +-0 is tested as a float compare,
+/// not on the magnitude's bits: later passes may drop the sign mask where
+/// they take the sign bit for clear, and -0 can still arrive (an nsz max, or
+/// x86's maxss for a select), so the sequence may not depend on that mask.
 template <class Ops, class IsOneFn, class IsZeroFn, class SIsZeroFn>
 typename Ops::Word saturate(Ops &O, typename Ops::Word Result, IsOneFn IsOne,
                             IsZeroFn IsZero, SIsZeroFn SIsZero,
@@ -228,7 +232,7 @@ typename Ops::Word fastpowBits(Ops &O, typename Ops::Word X,
   auto Result = powOfNegLog(O, O.lshr(NegLog, C.LogShift), S, C);
   return saturate(
       O, Result, [&] { return O.eq(X, O.lit(k::OneBits)); },
-      [&] { return O.eq(Mag, O.lit(0)); }, [&] { return O.eq(S, O.lit(0)); }, F);
+      [&] { return O.bitsAreZero(X); }, [&] { return O.eq(S, O.lit(0)); }, F);
 }
 
 /// The fmul core's datapath: bits of x^s for x in [0, 1] (float bits, -0
@@ -242,7 +246,7 @@ typename Ops::Word fastpowFmulBits(Ops &O, typename Ops::Word X,
   auto Result = powOfNegLogFmul(O, negLogOfFloat(O, Mag, F), S);
   return saturate(
       O, Result, [&] { return O.eq(X, O.lit(k::OneBits)); },
-      [&] { return O.eq(Mag, O.lit(0)); }, [&] { return O.realIsZero(S); }, F);
+      [&] { return O.bitsAreZero(X); }, [&] { return O.realIsZero(S); }, F);
 }
 
 /// The datapath for a double x in [0, 1], given as its high and low words,
@@ -375,7 +379,7 @@ typename Ops::Word fastpowTotalBits(Ops &O, typename Ops::Word X,
     auto IsInt = O.eq(Below, O.lit(0));
     auto Units = O.band(O.lshrVar(SMant, UnitsShift), O.lit(1));
     auto UnitsOdd = O.eq(Units, O.lit(1));
-    auto IsOdd = O.andB(UnitsOdd, O.notB(Huge));
+    auto IsOdd = O.andB(O.andB(UnitsOdd, O.notB(Huge)), IsInt);
     auto XNeg = O.ult(O.lit(k::MagMask), X);
     auto Negate = O.andB(XNeg, IsOdd);
     auto Negated = O.bor(R, O.lit(SignBit));

@@ -60,6 +60,7 @@ struct ScalarOps {
   static Real minReal(Real A, float C) { return A < C ? A : C; }
   static Word truncToWord(Real A) { return Word(int32_t(A)); }
   static Bool realIsZero(Real A) { return A == 0.0f; }
+  static Bool bitsAreZero(Word A) { return floatOf(A) == 0.0f; }
   static Word recipBits(Word A) { return bitsOf(1.0f / floatOf(A)); }
 };
 

@@ -158,27 +158,19 @@ struct Build {
   bool exponentInRange(float S) const { return S >= 0 && (Fmul || S < 256); }
 };
 
-Build fmulBuild() {
-  return {"fmul",
-          true,
-          {
-#define FMUL_ENTRY(name, s) {#name, s, fast_##name, libm_##name, fast_row_##name, libm_row_##name},
-              EXPONENTS(FMUL_ENTRY)},
-          fast_below_only, fast_material, fast_dbl, fast_powi1000, fast_std_pow,
-          fast_std_material, fast_row_below_only, fast_row_raw, fast_row_invariant,
-          fast_row_per_element};
-}
+// A Build of the kernels compiled with prefix P (fast_ or paper_).
+#define KERNEL_ENTRY(P, name, s) {#name, s, P##_##name, libm_##name, P##_row_##name, libm_row_##name},
+#define fast_ENTRY(name, s) KERNEL_ENTRY(fast, name, s)
+#define paper_ENTRY(name, s) KERNEL_ENTRY(paper, name, s)
+#define BUILD(P, Variant, Fmul)                                                \
+  Build {                                                                      \
+    Variant, Fmul, {EXPONENTS(P##_ENTRY)}, P##_below_only, P##_material,       \
+        P##_dbl, P##_powi1000, P##_std_pow, P##_std_material,                  \
+        P##_row_below_only, P##_row_raw, P##_row_invariant, P##_row_per_element \
+  }
 
-Build paperBuild() {
-  return {"paper",
-          false,
-          {
-#define PAPER_ENTRY(name, s) {#name, s, paper_##name, libm_##name, paper_row_##name, libm_row_##name},
-              EXPONENTS(PAPER_ENTRY)},
-          paper_below_only, paper_material, paper_dbl, paper_powi1000, paper_std_pow,
-          paper_std_material, paper_row_below_only, paper_row_raw, paper_row_invariant,
-          paper_row_per_element};
-}
+Build fmulBuild() { return BUILD(fast, "fmul", true); }
+Build paperBuild() { return BUILD(paper, "paper", false); }
 
 /// The reference for powf(clamp01(x), s) as the pass lowers it: a multiply
 /// chain for small integers, else the build's datapath.

@@ -124,6 +124,19 @@ TEST(Total, BasesJustAboveOneStayNearPow) {
     }
 }
 
+// pow(-0, s) and pow(-inf, s) are negative only for odd integer s: a
+// non-integer s whose integer part is odd must not flip the sign.
+TEST(Total, SignOnlyForOddIntegers) {
+  EXPECT_EQ(bitsOf(fastpowf_total(-0.0f, 3.5f)), 0u);                  // +0
+  EXPECT_EQ(fastpowf_total(-0.0f, -1.5f), INFINITY);                  // +inf
+  EXPECT_EQ(fastpowf_total(-INFINITY, 3.25f), INFINITY);              // +inf
+  EXPECT_EQ(bitsOf(fastpowf_total(-0.0f, 3.0f)), 0x80000000u);        // -0
+  EXPECT_EQ(fastpowf_total(-INFINITY, 3.0f), -INFINITY);
+  for (float S : {0.5f, 1.5f, 3.5f, 5.25f, 7.75f, 101.5f})
+    for (float X : {-0.0f, -INFINITY})
+      EXPECT_FALSE(std::signbit(fastpowf_total(X, S))) << X << "^" << S;
+}
+
 TEST(Total, NegativeExponentIsReciprocal) {
   for (float X : {0.25f, 0.5f, 0.9f})
     EXPECT_EQ(fastpowf_total(X, -3.5f), 1.0f / fastpowf_total(X, 3.5f));
@@ -204,8 +217,9 @@ TEST(Fmul, ExactCases) {
 }
 
 // A constant s >= 1 lets the emitted code drop the subnormal renormalization
-// and the x == 0 case: for every zero and subnormal base the reduced
-// sequence returns the full one's bits (+0), on every core.
+// (and would let it drop the x == 0 case, which stays to keep -0 safe): for
+// every zero and subnormal base the reduced sequence returns the full one's
+// bits (+0), on every core.
 TEST(Facts, ExponentAtLeastOneSettlesZeroAndSubnormalBases) {
   ScalarOps O;
   SiteFacts Reduced;

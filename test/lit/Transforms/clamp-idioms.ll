@@ -33,9 +33,12 @@
 ; CHECK-NEXT:  %fastpow.mantissa = add i32 %fastpow.eta,
 ; CHECK:       sub i32 1056964608, %{{.*}}
 ; CHECK:       select i1 %[[UNDER]], i32 0, i32
-; Saturation: x == 1 gives 1 (s is a nonzero constant).
+; Saturation: x == 1 gives 1, x == +-0 gives +0 (a float compare, so -0
+; is caught whatever becomes of the sign mask; s is a nonzero constant).
 ; CHECK-NEXT:  icmp eq i32 %fastpow.x, 1065353216
 ; CHECK-NEXT:  select i1 %{{.*}}, i32 1065353216, i32
+; CHECK-NEXT:  fcmp oeq float %c, 0.000000e+00
+; CHECK-NEXT:  select i1 %{{.*}}, i32 0, i32
 ; CHECK-NEXT:  %r = bitcast i32 %{{.*}} to float
 ; CHECK-NEXT:  ret float %r
 define float @min_then_max(float %x) {

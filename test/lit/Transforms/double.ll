@@ -36,7 +36,7 @@ define double @afn(double %x) {
 
 ; A run-time double exponent goes through float, like the runtime.
 ; CHECK-LABEL: @runtime(
-; CHECK:       fcmp olt double %s, 2.560000e+02
+; CHECK:       fcmp olt double %{{.*}}, 2.560000e+02
 ; CHECK:       fastpow.fast:
 ; CHECK:       fptrunc double %s to float
 ; CHECK:       fastpow.libcall:

@@ -4,7 +4,7 @@
 ; RUN: %fastpow-opt -passes=fastpow -pass-remarks=fastpow -pass-remarks-missed=fastpow -S %s 2>%t.remarks | FileCheck %s
 ; RUN: FileCheck --check-prefix=REMARK %s < %t.remarks
 
-; REMARK: replaced 'llvm.pow.f32' (lowering inline-fmul, exponent 1425, max abs error 0.0197; left out: range guard, subnormal renormalization, x == 0 case, s == 0 case)
+; REMARK: replaced 'llvm.pow.f32' (lowering inline-fmul, exponent 1425, max abs error 0.0197; left out: range guard, subnormal renormalization, s == 0 case)
 ; CHECK-LABEL: @mirror(
 ; CHECK-NOT:   mul {{.*}}i64
 ; CHECK:       %[[LOG:.*]] = sitofp i32 %fastpow.neglog to float
@@ -25,7 +25,8 @@ define float @mirror(float %x) {
 ; whole check; s == 0 keeps its case.
 ; REMARK: replaced 'powf' (lowering guarded-inline-fmul, run-time exponent, multiplied in float, max abs error 0.0197; guarded by s >= 0; the original call otherwise)
 ; CHECK-LABEL: @runtime(
-; CHECK:       %fastpow.in.domain = fcmp oge float %s, 0.000000e+00
+; CHECK:       %[[FS:.*]] = freeze float %s
+; CHECK-NEXT:  %fastpow.in.domain = fcmp oge float %[[FS]], 0.000000e+00
 ; CHECK:       fastpow.fast:
 ; CHECK-NOT:   lshr i32 %{{.*}}, 23
 ; CHECK:       fmul float %{{.*}}, %s
@@ -39,7 +40,8 @@ define float @runtime(float %x, float %s) {
 
 ; powi: n >= 0, converted with sitofp and splatted for a vector base.
 ; CHECK-LABEL: @powi_vector(
-; CHECK:       %fastpow.in.domain = icmp sge i32 %n, 0
+; CHECK:       %[[FN:.*]] = freeze i32 %n
+; CHECK-NEXT:  %fastpow.in.domain = icmp sge i32 %[[FN]], 0
 ; CHECK:       %fastpow.s = sitofp i32 %n to float
 ; CHECK:       insertelement <4 x float> poison, float %fastpow.s, i64 0
 ; CHECK:       fmul <4 x float>

@@ -12,11 +12,12 @@
 
 ; Clamped from below only (std::max(0.f, d)): only x <= 1 is checked.
 ; With s >= 1, zero and subnormal bases underflow without their own cases.
-; REMARK: remark: <unknown>:0:0: replaced 'powf' (lowering guarded-inline-fmul, exponent 47.3, max abs error 0.0197; guarded by x <= 1; the original call otherwise; left out: subnormal renormalization, x == 0 case, s == 0 case)
-; PAPER-REMARK: remark: <unknown>:0:0: replaced 'powf' (lowering guarded-inline-integer, exponent 47.3 = 0x2f4ccd in 8.16, max abs error 0.0197; guarded by x <= 1; the original call otherwise; left out: exponent conversion, subnormal renormalization, x == 0 case, s == 0 case)
+; REMARK: remark: <unknown>:0:0: replaced 'powf' (lowering guarded-inline-fmul, exponent 47.3, max abs error 0.0197; guarded by x <= 1; the original call otherwise; left out: subnormal renormalization, s == 0 case)
+; PAPER-REMARK: remark: <unknown>:0:0: replaced 'powf' (lowering guarded-inline-integer, exponent 47.3 = 0x2f4ccd in 8.16, max abs error 0.0197; guarded by x <= 1; the original call otherwise; left out: exponent conversion, subnormal renormalization, s == 0 case)
 ; CHECK-LABEL: @below_only(
 ; CHECK-NOT:   icmp sgt
-; CHECK:       %fastpow.in.domain = fcmp ole float %c, 1.000000e+00
+; CHECK:       %[[FC:.*]] = freeze float %c
+; CHECK-NEXT:  %fastpow.in.domain = fcmp ole float %[[FC]], 1.000000e+00
 ; CHECK-NEXT:  br i1 %fastpow.in.domain, label %fastpow.fast, label %fastpow.libcall, !prof ![[LIKELY:[0-9]+]]
 ; CHECK:       fastpow.fast:
 ; CHECK:       %fastpow.product = fmul float %{{.*}}, 0x4047A66660000000
@@ -40,9 +41,10 @@ define float @below_only(float %x) {
 ; Nothing known: both bounds. The lower one tests the sign bit, so -0 takes
 ; the call too; the upper one is ordered, so NaN does.
 ; CHECK-LABEL: @unclamped(
-; CHECK:       %[[BITS:.*]] = bitcast float %x to i32
+; CHECK:       %[[FX:.*]] = freeze float %x
+; CHECK-NEXT:  %[[BITS:.*]] = bitcast float %[[FX]] to i32
 ; CHECK-NEXT:  %[[LO:.*]] = icmp sgt i32 %[[BITS]], -1
-; CHECK-NEXT:  %[[HI:.*]] = fcmp ole float %x, 1.000000e+00
+; CHECK-NEXT:  %[[HI:.*]] = fcmp ole float %[[FX]], 1.000000e+00
 ; CHECK-NEXT:  %fastpow.in.domain = and i1 %[[LO]], %[[HI]]
 define float @unclamped(float %x) {
   %r = call float @llvm.pow.f32(float %x, float 0x4019666660000000)
@@ -51,7 +53,8 @@ define float @unclamped(float %x) {
 
 ; Bounds proven but NaN not (both compares let NaN through): a NaN check.
 ; CHECK-LABEL: @nan_only(
-; CHECK:       %fastpow.in.domain = fcmp ord float %c, %c
+; CHECK:       %[[FN:.*]] = freeze float %c
+; CHECK-NEXT:  %fastpow.in.domain = fcmp ord float %[[FN]], %[[FN]]
 define float @nan_only(float %x) {
   %neg = fcmp olt float %x, 0.0
   %lo = select i1 %neg, float 0.0, float %x
@@ -80,7 +83,8 @@ define float @nan_only_nnan(float %x) {
 ; REMARK: replaced 'powf' (lowering guarded-inline-fmul, run-time exponent, multiplied in float, max abs error 0.0197; guarded by s >= 0; the original call otherwise)
 ; CHECK-LABEL: @runtime_exponent(
 ; CHECK-NOT:   fcmp {{.*}} %c
-; CHECK:       %fastpow.in.domain = fcmp oge float %s, 0.000000e+00
+; CHECK:       %[[FS:.*]] = freeze float %s
+; CHECK-NEXT:  %fastpow.in.domain = fcmp oge float %[[FS]], 0.000000e+00
 ; CHECK-NEXT:  br i1 %fastpow.in.domain
 ; CHECK:       fastpow.fast:
 ; CHECK:       %fastpow.product = fmul float %{{.*}}, %s
@@ -92,8 +96,9 @@ define float @nan_only_nnan(float %x) {
 ; PAPER-REMARK: replaced 'powf' (lowering guarded-inline-integer, run-time exponent converted to 8.16, max abs error 0.0197; guarded by 0 <= s < 256; the original call otherwise)
 ; PAPER-LABEL: @runtime_exponent(
 ; PAPER-NOT:   fcmp {{.*}} %c
-; PAPER:       %[[SLO:.*]] = fcmp oge float %s, 0.000000e+00
-; PAPER-NEXT:  %[[SHI:.*]] = fcmp olt float %s, 2.560000e+02
+; PAPER:       %[[PS:.*]] = freeze float %s
+; PAPER-NEXT:  %[[SLO:.*]] = fcmp oge float %[[PS]], 0.000000e+00
+; PAPER-NEXT:  %[[SHI:.*]] = fcmp olt float %[[PS]], 2.560000e+02
 ; PAPER-NEXT:  %fastpow.in.domain = and i1 %[[SLO]], %[[SHI]]
 ; PAPER:       fastpow.fast:
 ; PAPER:       bitcast float %s to i32
@@ -126,7 +131,7 @@ define <4 x float> @vector(<4 x float> %x) {
 
 ; In a loop the cold call is marked for fastpow-widen-cold, which keeps it
 ; vectorizable (widen-cold.ll), and the remark says so.
-; REMARK: replaced 'powf' (lowering guarded-inline-fmul, exponent 6.35, max abs error 0.0197; guarded by x <= 1; the original call otherwise; left out: subnormal renormalization, x == 0 case, s == 0 case). In a loop the cold call stays vectorizable: a vectorized loop checks each vector once and calls 'powf' only for the lanes outside the domain
+; REMARK: replaced 'powf' (lowering guarded-inline-fmul, exponent 6.35, max abs error 0.0197; guarded by x <= 1; the original call otherwise; left out: subnormal renormalization, s == 0 case). In a loop the cold call stays vectorizable: a vectorized loop checks each vector once and calls 'powf' only for the lanes outside the domain
 ; CHECK-LABEL: @loop(
 ; CHECK:       call float @powf(float %c, float 0x4019666660000000), !fastpow.cold ![[EMPTY:[0-9]+]], !fastpow.widen ![[EMPTY]]
 define void @loop(ptr %out, ptr %in, i64 %n) {

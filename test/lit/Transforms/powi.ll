@@ -14,7 +14,8 @@ define float @const255(float %x) {
 }
 
 ; CHECK-LABEL: @runtime(
-; CHECK:       %fastpow.in.domain = icmp ult i32 %n, 256
+; CHECK:       %[[FN:.*]] = freeze i32 %n
+; CHECK-NEXT:  %fastpow.in.domain = icmp ult i32 %[[FN]], 256
 ; CHECK:       fastpow.fast:
 ; CHECK-NEXT:  %fastpow.s16 = shl i32 %n, 16
 ; CHECK:       fastpow.libcall:
@@ -28,7 +29,8 @@ define float @runtime(float %x, i32 %n) {
 
 ; A vector base with powi's scalar exponent: the exponent is splatted.
 ; CHECK-LABEL: @vector_runtime(
-; CHECK:       %fastpow.in.domain = icmp ult i32 %n, 256
+; CHECK:       %[[FN:.*]] = freeze i32 %n
+; CHECK-NEXT:  %fastpow.in.domain = icmp ult i32 %[[FN]], 256
 ; CHECK:       fastpow.fast:
 ; CHECK:       %fastpow.s16 = shl <4 x i32> %{{.*}}, {{splat \(i32 16\)|<i32 16, i32 16, i32 16, i32 16>}}
 define <4 x float> @vector_runtime(<4 x float> %x, i32 %n) {
@@ -50,7 +52,8 @@ define <4 x float> @vector_unclamped(<4 x float> %x, i32 %n) {
 
 ; An i8 exponent is widened before the range check (256 does not fit i8).
 ; CHECK-LABEL: @narrow(
-; CHECK:       %[[W:.*]] = sext i8 %n to i32
+; CHECK:       %[[FN8:.*]] = freeze i8 %n
+; CHECK-NEXT:  %[[W:.*]] = sext i8 %[[FN8]] to i32
 ; CHECK-NEXT:  %fastpow.in.domain = icmp ult i32 %[[W]], 256
 define float @narrow(float %x, i8 %n) {
   %lo = call float @llvm.minnum.f32(float %x, float 1.0)

@@ -7,6 +7,7 @@
 ; CHECK-LABEL: @interior_base(
 ; CHECK-NOT:   sitofp
 ; CHECK-NOT:   icmp eq i32
+; CHECK-NOT:   fcmp oeq
 ; CHECK:       mul nuw i64
 ; CHECK-NOT:   icmp eq i32
 ; CHECK:       ret float
@@ -26,7 +27,7 @@ define float @interior_base(float %x) {
 ; CHECK:       select i1 %[[SUB]], i32 %[[NORM_BITS]], i32 %[[MAG]]
 ; CHECK:       select i1 %[[SUB]], i32 1249902592, i32 0
 ; CHECK:       icmp eq i32 %{{.*}}, 1065353216
-; CHECK:       icmp eq i32 %{{.*}}, 0
+; CHECK:       fcmp oeq float %c, 0.000000e+00
 define float @full_range(float %x) {
   %lo = call float @llvm.maxnum.f32(float %x, float 0.0)
   %c = call float @llvm.minnum.f32(float %lo, float 1.0)
@@ -34,13 +35,14 @@ define float @full_range(float %x) {
   ret float %r
 }
 
-; With s >= 1 (1 in 8.16 and up), s * -log2 of a zero or subnormal base's
-; raw bits is already >= 126: the sequence underflows to +0 without the
-; renormalization and the x == 0 case (RuntimeTest proves it bit for bit).
+; With s >= 1 (1 in 8.16 and up), s * -log2 of a subnormal base's raw bits
+; is already >= 126: the sequence underflows to +0 without the
+; renormalization (VariantsTest proves it bit for bit). The x == 0 case
+; stays: it keeps -0 safe.
 ; CHECK-LABEL: @exponent_at_least_one(
-; CHECK-NOT:   sitofp
+; CHECK-NOT:   icmp ult i32 %{{.*}}, 8388608
 ; CHECK:       icmp eq i32 %{{.*}}, 1065353216
-; CHECK-NOT:   icmp eq i32 %{{.*}}, 0
+; CHECK:       fcmp oeq float %c, 0.000000e+00
 ; CHECK:       ret float
 define float @exponent_at_least_one(float %x) {
   %lo = call float @llvm.maxnum.f32(float %x, float 0.0)
