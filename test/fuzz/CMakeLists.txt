@@ -1,0 +1,8 @@
+# The bounded differential fuzz run of the test command (seeded, ~1 minute);
+# the README gives the longer run.
+find_program(FASTPOW_LLI NAMES lli PATHS ${LLVM_TOOLS_BINARY_DIR} NO_DEFAULT_PATH REQUIRED)
+find_package(Python3 REQUIRED COMPONENTS Interpreter)
+add_test(NAME fuzz-differential
+  COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/fastpow_fuzz.py
+          --bindir ${LLVM_TOOLS_BINARY_DIR} --plugin $<TARGET_FILE:Fastpow>
+          --modules 60 --seed 20261215)
