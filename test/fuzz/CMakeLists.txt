@@ -6,3 +6,11 @@ add_test(NAME fuzz-differential
   COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/fastpow_fuzz.py
           --bindir ${LLVM_TOOLS_BINARY_DIR} --plugin $<TARGET_FILE:Fastpow>
           --modules 60 --seed 20261215)
+
+# Every IR test file under every pipeline, and the bundled programs at -O0
+# to -O3 with and without -ffast-math: no crash, no verifier error.
+list(JOIN FASTPOW_CLANG_PLUGIN_FLAGS " " FASTPOW_CLANG_PLUGIN_FLAGS_STR)
+add_test(NAME corpus
+  COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/corpus.py
+          --bindir ${LLVM_TOOLS_BINARY_DIR} --plugin $<TARGET_FILE:Fastpow>
+          "--clang-plugin-flags=${FASTPOW_CLANG_PLUGIN_FLAGS_STR}" --root ${CMAKE_SOURCE_DIR})
