@@ -34,6 +34,15 @@ find_program(FASTPOW_LIT NAMES lit lit.py
 
 option(FASTPOW_BUILD_TESTS "Build the tests" ON)
 option(FASTPOW_BUILD_BENCHMARKS "Build the benchmarks" ON)
+# The sanitizer build of the test command: the runtime and every host
+# program under AddressSanitizer and UBSan, the plugin (which opt and clang
+# load, uninstrumented) under UBSan, every finding fatal.
+option(FASTPOW_SANITIZE "Build with AddressSanitizer and UBSan" OFF)
+if(FASTPOW_SANITIZE)
+  set(FASTPOW_UBSAN -fsanitize=undefined -fno-sanitize-recover=all)
+  add_compile_options(-fsanitize=address ${FASTPOW_UBSAN} -fno-omit-frame-pointer)
+  add_link_options(-fsanitize=address ${FASTPOW_UBSAN})
+endif()
 
 include_directories(${CMAKE_SOURCE_DIR}/include)
 

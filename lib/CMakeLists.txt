@@ -19,6 +19,12 @@ if(NOT LLVM_ENABLE_RTTI)
   target_compile_options(Fastpow PRIVATE -fno-rtti)
 endif()
 target_compile_options(Fastpow PRIVATE -Wall -Wextra -Wno-unused-parameter)
+if(FASTPOW_SANITIZE)
+  # ASan needs its runtime first in the process, which opt and clang are
+  # not built for; UBSan's loads with the plugin. vptr checks need RTTI.
+  target_compile_options(Fastpow PRIVATE -fno-sanitize=address -fno-sanitize=vptr)
+  target_link_options(Fastpow PRIVATE -fno-sanitize=address)
+endif()
 set_target_properties(Fastpow PROPERTIES PREFIX "lib" OUTPUT_NAME "Fastpow")
 
 # How clang loads the plugin. Before clang 22, -mllvm is parsed before

@@ -24,4 +24,8 @@ add_executable(fastpow_exec_test ExecTest.cpp
   ${out}/kernels_std_fast.o ${out}/kernels_std_paper.o ${out}/kernels_std_libm.o
   ${out}/kernels_total_fast.o)
 target_link_libraries(fastpow_exec_test PRIVATE fastpow_runtime m Threads::Threads)
-add_test(NAME exec-bit-exact COMMAND fastpow_exec_test)
+if(FASTPOW_SANITIZE)
+  add_test(NAME exec-bit-exact COMMAND fastpow_exec_test --quick)
+else()
+  add_test(NAME exec-bit-exact COMMAND fastpow_exec_test)
+endif()

@@ -96,8 +96,9 @@ void expectSameBits(const char *What, const char *Name, const std::vector<float>
   report(true, What, Name, Detail);
 }
 
-/// Over 10^7 inputs that exercise every decision in the datapath.
-std::vector<float> chosenInputs() {
+/// Over 10^7 inputs that exercise every decision in the datapath (\p Total
+/// in all: the sanitizer build runs fewer random ones).
+std::vector<float> chosenInputs(size_t Total) {
   std::vector<float> In;
   // Each segment boundary of the 23-bit fraction, +-3 ulps, every exponent.
   const uint32_t Fracs[] = {0, 1u << 21, 2u << 21, 3u << 21, (1u << 23)};
@@ -122,9 +123,10 @@ std::vector<float> chosenInputs() {
   // Random bit patterns in [0, 1] and anywhere, to 10^7 in total.
   std::mt19937 Rng(20261214);
   std::uniform_int_distribution<uint32_t> Unit(0, 0x3F800000), Any;
-  while (In.size() < 9000000)
+  size_t Random = Total - In.size();
+  while (In.size() < Total - Random / 10)
     In.push_back(floatOf(Unit(Rng)));
-  while (In.size() < 10000000)
+  while (In.size() < Total)
     In.push_back(floatOf(Any(Rng)));
   return In;
 }
@@ -374,8 +376,11 @@ void checkErrno() {
 
 } // namespace
 
-int main() {
-  std::vector<float> In = chosenInputs();
+int main(int argc, char **argv) {
+  // --quick: the sanitizer build's run, 10^6 inputs and no exhaustive rows;
+  // what it is for is the host code's memory and UB, not more inputs.
+  bool Quick = argc > 1 && std::strcmp(argv[1], "--quick") == 0;
+  std::vector<float> In = chosenInputs(Quick ? 1000000 : 10000000);
   for (const Build &B : {fmulBuild(), paperBuild()}) {
     std::printf("-- -fast-specular-variant=%s\n", B.Variant);
     for (const ConstantKernel &K : B.Kernels) {
@@ -384,7 +389,7 @@ int main() {
         checkErrorBound(K.Name, K.Fast, K.S);
     }
     for (const ConstantKernel &K : B.Kernels)
-      if (K.S == 6.35f || K.S == 60.0f || K.S == 0.5f || K.S == 1000.0f)
+      if (!Quick && (K.S == 6.35f || K.S == 60.0f || K.S == 0.5f || K.S == 1000.0f))
         checkRowExhaustive(B, K);
     checkCallForms(B, In);
     checkGuardedLoops(B, In);

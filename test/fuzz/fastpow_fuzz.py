@@ -239,6 +239,8 @@ def acceptable(meta, s_bits, base_bits, orig_bits, new_bits, reassociated):
             return None  # Overflow and underflow edges round differently.
         if ulps_apart(orig_bits, new_bits) <= int(s) + 1:
             return None
+    if integer and int(s) % 2 == 0:
+        b = abs(b)  # An even power drops the sign (InstCombine: powi(-x, 2k)).
     in_domain = (not math.isnan(b)) and 0 <= b <= 1 and not math.isnan(s) and s >= 0
     if reassociated and "fast" in flags and abs(o) <= 1 and abs(n - o) <= BOUND:
         return None
@@ -258,6 +260,8 @@ def main():
     ap.add_argument("--functions", type=int, default=8)
     ap.add_argument("--seed", type=int, default=1)
     ap.add_argument("--random-inputs", type=int, default=150)
+    ap.add_argument("--only", type=int, help="run only this module (to reproduce one)")
+    ap.add_argument("--keep", help="write the modules into this folder")
     args = ap.parse_args()
     opt, lli = os.path.join(args.bindir, "opt"), os.path.join(args.bindir, "lli")
     rng = random.Random(args.seed)
@@ -274,8 +278,10 @@ def main():
                 fn, meta = make_function(gen, i)
                 fns.append(fn)
                 metas.append(meta)
+            if args.only is not None and m != args.only:
+                continue
             functions += len(fns)
-            src = os.path.join(tmp, f"m{m}.ll")
+            src = os.path.join(args.keep or tmp, f"m{m}.ll")
             with open(src, "w") as f:
                 f.write("declare float @powf(float, float)\n" + "".join(fns) + driver(metas, xs, ss, ns))
             unoptimized = results(lli, src)
@@ -284,7 +290,7 @@ def main():
                 for tag, p in (("fast", passes), ("base", baseline)):
                     if p is None:
                         continue
-                    out = os.path.join(tmp, f"m{m}.{name}.{tag}.ll")
+                    out = os.path.join(args.keep or tmp, f"m{m}.{name}.{tag}.ll")
                     r = run([opt, f"-load-pass-plugin={args.plugin}", "-verify-each", "-S", src,
                              "-o", out] + p.split())
                     if r.returncode != 0:

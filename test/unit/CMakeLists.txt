@@ -1,4 +1,11 @@
 find_package(GTest REQUIRED)
 add_executable(fastpow_runtime_tests RuntimeTest.cpp VariantsTest.cpp)
 target_link_libraries(fastpow_runtime_tests PRIVATE fastpow_runtime GTest::gtest_main Threads::Threads)
-add_test(NAME runtime-unit COMMAND fastpow_runtime_tests)
+if(FASTPOW_SANITIZE)
+  # The sanitizers look at the code, not at more inputs: the sweeps over
+  # every float stay in the plain builds.
+  add_test(NAME runtime-unit COMMAND fastpow_runtime_tests
+    --gtest_filter=-*OverEveryFloat*:*Monotonic*:Runtime.ExponentConversionRoundsToNearest:Datapath.*SegmentsAreEquation*:Datapath.MaxOfLinesIsTheSegmentSelect)
+else()
+  add_test(NAME runtime-unit COMMAND fastpow_runtime_tests)
+endif()
