@@ -13,7 +13,9 @@ under lli on crossed special and random inputs. The oracle, per input:
   - inside the domain the transformation promises (base in [0, 1], not NaN;
     exponent in range), the variant's bound: |fast - pow| <= 0.0197, or
     n ulps relative for a multiply chain;
-  - outside it, the original's bits (guard, leave);
+  - outside it, the original's bits (guard, leave); under policy=total, the
+    original's bits on IEEE special inputs (no bound is promised elsewhere
+    outside [0, 1] yet);
   - inputs that make the original poison (nnan/ninf violated) are skipped;
   - under -O3 with 'fast' calls LLVM may rewrite the base first (see
     acceptable), where a result within the bound of the baseline's counts.
@@ -39,6 +41,7 @@ CONFIGS = [
     ("guard-paper", "-passes=fastpow<variant=paper;no-cost-model>", None),
     ("leave", "-passes=fastpow<policy=leave>", None),
     ("o3", "-fast-specular -passes=default<O3>", "-passes=default<O3>"),
+    ("total", "-passes=fastpow<policy=total;no-cost-model>", None),
 ]
 
 SPECIAL_BASES = [0.0, -0.0, 1e-45, 1.1754942e-38, 1.1754944e-38, 2.0 ** -133,
@@ -152,6 +155,114 @@ def make_function(gen, i):
     return fn, meta
 
 
+# Odd shapes and declarations the pass must leave alone or handle without a
+# crash or a verifier error; each is a module of its own (several redeclare
+# pow functions). Run through every configuration, never executed.
+ODD_MODULES = [
+    # half, x86_fp80, scalable and fixed vectors, double vectors.
+    """define half @h(half %x) {
+  %r = call half @llvm.pow.f16(half %x, half 0xH4000)
+  ret half %r
+}
+define x86_fp80 @l(x86_fp80 %x) {
+  %r = call x86_fp80 @powl(x86_fp80 %x, x86_fp80 0xK40008000000000000000)
+  ret x86_fp80 %r
+}
+declare x86_fp80 @powl(x86_fp80, x86_fp80)
+define <vscale x 4 x float> @sv(<vscale x 4 x float> %x) {
+  %r = call <vscale x 4 x float> @llvm.pow.nxv4f32(<vscale x 4 x float> %x, <vscale x 4 x float> splat (float 2.5))
+  ret <vscale x 4 x float> %r
+}
+define <4 x float> @v(<4 x float> %x, <4 x float> %s) {
+  %lo = call <4 x float> @llvm.maxnum.v4f32(<4 x float> %x, <4 x float> zeroinitializer)
+  %c = call <4 x float> @llvm.minnum.v4f32(<4 x float> %lo, <4 x float> splat (float 1.0))
+  %a = call nnan <4 x float> @llvm.pow.v4f32(<4 x float> %c, <4 x float> %s)
+  %b = call fast <4 x float> @llvm.pow.v4f32(<4 x float> %x, <4 x float> splat (float 6.5))
+  %r = fadd <4 x float> %a, %b
+  ret <4 x float> %r
+}
+define <2 x double> @vd(<2 x double> %x, <2 x double> %s) {
+  %r = call afn <2 x double> @llvm.pow.v2f64(<2 x double> %x, <2 x double> %s)
+  ret <2 x double> %r
+}
+""",
+    # Wrong arity and wrong types for the library names.
+    """declare float @powf(float)
+define float @f(float %x) {
+  %r = call float @powf(float %x)
+  ret float %r
+}
+declare double @pow(float, float)
+define double @g(float %x) {
+  %r = call double @pow(float %x, float 2.5)
+  ret double %r
+}
+""",
+    # Indirect calls, musttail, an unreachable block, constant expressions.
+    """declare float @powf(float, float)
+define float @ind(ptr %fp, float %x) {
+  %r = call float %fp(float %x, float 2.5)
+  ret float %r
+}
+define float @mt(float %x, float %s) {
+  %r = musttail call float @powf(float %x, float %s)
+  ret float %r
+}
+define float @dead(float %x) {
+entry:
+  ret float %x
+unreachable.bb:
+  %r = call float @powf(float %r, float 2.5)
+  br label %unreachable.bb
+}
+define float @ce(float %s) {
+  %r = call float @powf(float bitcast (i32 1056964608 to float), float %s)
+  %q = call float @powf(float %s, float bitcast (i32 1075838976 to float))
+  %t = fadd float %r, %q
+  ret float %t
+}
+""",
+    # powi of every width, a vector exponent, strictfp, optnone, a phi base.
+    """define float @pw(float %x, i16 %a, i64 %b, i128 %c, <4 x i32> %v) {
+  %lo = call float @llvm.maxnum.f32(float %x, float 0.0)
+  %cl = call float @llvm.minnum.f32(float %lo, float 1.0)
+  %p1 = call float @llvm.powi.f32.i16(float %cl, i16 %a)
+  %p2 = call float @llvm.powi.f32.i64(float %cl, i64 %b)
+  %p3 = call float @llvm.powi.f32.i128(float %cl, i128 %c)
+  %p4 = call float @llvm.powi.f32.v4i32(float %cl, <4 x i32> %v)
+  %p5 = call float @llvm.powi.f32.i128(float %cl, i128 340282366920938463463374607431768211455)
+  %s1 = fadd float %p1, %p2
+  %s2 = fadd float %p3, %p4
+  %s3 = fadd float %s1, %s2
+  %s4 = fadd float %s3, %p5
+  ret float %s4
+}
+define float @sfp(float %x) strictfp {
+  %r = call float @powf(float %x, float 2.5) strictfp
+  ret float %r
+}
+define float @on(float %x) noinline optnone {
+  %r = call float @powf(float %x, float 2.5)
+  ret float %r
+}
+define float @loopy(i32 %n) {
+entry:
+  br label %loop
+loop:
+  %b = phi float [ 0.5, %entry ], [ %r, %loop ]
+  %i = phi i32 [ 0, %entry ], [ %in, %loop ]
+  %r = call float @powf(float %b, float 0x3FF4CCCCC0000000)
+  %in = add i32 %i, 1
+  %c = icmp slt i32 %in, %n
+  br i1 %c, label %loop, label %exit
+exit:
+  ret float %r
+}
+declare float @powf(float, float)
+""",
+]
+
+
 def driver(metas, xs, ss, ns):
     """main(): prints 'i x s base result' (bits) for every function and input."""
     out = ["declare i32 @printf(ptr, ...)",
@@ -208,7 +319,11 @@ def ulps_apart(a, b):
     return abs(key(a) - key(b))
 
 
-def acceptable(meta, s_bits, base_bits, orig_bits, new_bits, reassociated):
+def special(v):
+    return v == 0 or abs(v) == 1 or math.isinf(v) or math.isnan(v)
+
+
+def acceptable(meta, s_bits, base_bits, orig_bits, new_bits, reassociated, total=False):
     """None if the transformed result is allowed, else why not. With
     \p reassociated, LLVM itself may have rewritten the base before the pass
     saw it (powi(x * x, n) to powi(x, 2n) under reassoc, the sign of an even
@@ -249,6 +364,15 @@ def acceptable(meta, s_bits, base_bits, orig_bits, new_bits, reassociated):
         if err <= BOUND:
             return None
         return f"error {err:.6f} above {BOUND}"
+    if total:
+        # Exact on IEEE special inputs (but for signaling NaNs, which LLVM
+        # treats as quiet: pow(1, sNaN) = pow(sNaN, 0) = 1, documented);
+        # elsewhere outside [0, 1] no bound is promised yet (issue 7).
+        if special(b) or (special(s) and s != 1 and s != -1):
+            if n == 1 and (b == 1 or s == 0):
+                return None
+            return "a special case, not the original's bits"
+        return None
     return "outside the domain, not the original's bits"
 
 
@@ -305,7 +429,8 @@ def main():
                     i, _, s_hex = key
                     inputs += 1
                     why = acceptable(metas[i], int(s_hex, 16), base_bits, orig_bits,
-                                     transformed[key][1], reassociated=baseline is not None)
+                                     transformed[key][1], reassociated=baseline is not None,
+                                     total=name == "total")
                     if why:
                         failures.append(f"module {m} fn {i} ({name}, {metas[i]['form']}, "
                                         f"flags '{' '.join(metas[i]['flags'])}'): x={key[1]} "
@@ -313,10 +438,19 @@ def main():
                                         f"fast {flt(transformed[key][1])!r})")
             if m % 10 == 9:
                 print(f"  {m + 1}/{args.modules} modules, {len(failures)} failures", flush=True)
+        for k, text in enumerate(ODD_MODULES):
+            src = os.path.join(args.keep or tmp, f"odd{k}.ll")
+            with open(src, "w") as f:
+                f.write(text)
+            for name, passes, _ in CONFIGS + [("total-double", "-passes=fastpow<policy=total;double>", None)]:
+                r = run([opt, f"-load-pass-plugin={args.plugin}", "-verify-each", "-disable-output",
+                         src] + passes.split())
+                if r.returncode != 0:
+                    failures.append(f"odd module {k} ({name}): opt failed: {r.stderr.strip()[:300]}")
     for f in failures[:30]:
         print("FAIL", f)
     print(f"fuzz: {args.modules} modules, {functions} functions, {len(CONFIGS)} configurations, "
-          f"{inputs} checked results, seed {args.seed}")
+          f"{inputs} checked results, seed {args.seed}; {len(ODD_MODULES)} odd-shape modules")
     print(f"{inputs - len(failures)} passed, {len(failures)} failed")
     return 1 if failures else 0
 
