@@ -1,4 +1,5 @@
-//===- lib/Plugin.cpp - Registering fastpow with the pass builder ----------===//
+//===- lib/Plugin.cpp - Registering fastpow with the pass builder
+//----------===//
 //
 // opt:   -load-pass-plugin=libFastpow.so -passes='fastpow<...>'
 // clang: -fpass-plugin=libFastpow.so -mllvm -fast-specular
@@ -20,69 +21,111 @@
 
 #include "ColdCalls.h"
 #include "Compat.h"
-#include "Finalize.h"
 #include "FastpowPass.h"
+#include "Finalize.h"
 #include "Options.h"
 
+#include "llvm-c/Core.h"
 #include "llvm/Support/CommandLine.h"
 #include "llvm/Support/raw_ostream.h"
+
+#include <cstdio>
+#include <optional>
 
 using namespace llvm;
 using namespace fastpow;
 
-static cl::opt<bool> FastSpecular(
-    "fast-specular", cl::init(false),
-    cl::desc("Replace pow(x, s) for x in [0, 1] by the Fastpow approximation "
-             "(max abs error 0.0197) in the optimization pipeline"));
+namespace {
 
-static cl::opt<MissingFactPolicy> Policy(
-    "fast-specular-policy", cl::init(MissingFactPolicy::Guard),
-    cl::desc("What -fast-specular does where the IR does not prove the base "
-             "in [0, 1] or a run-time exponent in [0, 256)"),
-    cl::values(clEnumValN(MissingFactPolicy::Guard, "guard",
-                          "fast path in range, the original call elsewhere "
-                          "(default)"),
-               clEnumValN(MissingFactPolicy::Total, "total",
-                          "branch-free for every input: IEEE special cases "
-                          "exact, the approximation elsewhere"),
-               clEnumValN(MissingFactPolicy::Leave, "leave",
-                          "leave such calls alone")));
+/// The command-line options (clang: -mllvm). They are created only once the
+/// host is known to be the LLVM the plugin was built for: cl::opt's
+/// constructors reach into LLVM's internals, and in another release they
+/// crash while the library is still being loaded.
+struct CommandLine {
+  cl::opt<bool> FastSpecular{
+      "fast-specular", cl::init(false),
+      cl::desc("Replace pow(x, s) for x in [0, 1] by the Fastpow approximation "
+               "(max abs error 0.0197) in the optimization pipeline")};
 
-static cl::opt<CoreChoice> Core(
-    "fast-specular-variant", cl::init(CoreChoice::Fmul),
-    cl::desc("How s * log2(x) is multiplied in float pow calls"),
-    cl::values(clEnumValN(CoreChoice::Fmul, "fmul",
-                          "the log in float times s: every s >= 0, no "
-                          "64-bit multiply (default)"),
-               clEnumValN(CoreChoice::Paper, "paper",
-                          "the paper's 8.16 integer datapath, bit for bit "
-                          "(the wide core for s >= 256)")));
+  cl::opt<MissingFactPolicy> Policy{
+      "fast-specular-policy", cl::init(MissingFactPolicy::Guard),
+      cl::desc("What -fast-specular does where the IR does not prove the base "
+               "in [0, 1] or a run-time exponent in [0, 256)"),
+      cl::values(clEnumValN(MissingFactPolicy::Guard, "guard",
+                            "fast path in range, the original call elsewhere "
+                            "(default)"),
+                 clEnumValN(MissingFactPolicy::Total, "total",
+                            "branch-free for every input: IEEE special cases "
+                            "exact, the approximation elsewhere"),
+                 clEnumValN(MissingFactPolicy::Leave, "leave",
+                            "leave such calls alone"))};
 
-static cl::opt<bool> CostModel(
-    "fast-specular-cost-model", cl::init(true),
-    cl::desc("Leave a call where the replacement would cost more than the "
-             "call on this target (default on)"));
+  cl::opt<CoreChoice> Core{
+      "fast-specular-variant", cl::init(CoreChoice::Fmul),
+      cl::desc("How s * log2(x) is multiplied in float pow calls"),
+      cl::values(clEnumValN(CoreChoice::Fmul, "fmul",
+                            "the log in float times s: every s >= 0, no "
+                            "64-bit multiply (default)"),
+                 clEnumValN(CoreChoice::Paper, "paper",
+                            "the paper's 8.16 integer datapath, bit for bit "
+                            "(the wide core for s >= 256)"))};
 
-static cl::opt<bool> AllowDouble(
-    "fast-specular-double", cl::init(false),
-    cl::desc("Also compute double pow in single precision (without this, "
-             "only double calls with the afn flag are)"));
+  cl::opt<bool> CostModel{
+      "fast-specular-cost-model", cl::init(true),
+      cl::desc("Leave a call where the replacement would cost more than the "
+               "call on this target (default on)")};
 
-static cl::opt<unsigned> MaxChain(
-    "fast-specular-max-chain", cl::init(DefaultMaxChainMultiplies),
-    cl::desc("Longest multiply chain used for an integer exponent"));
+  cl::opt<bool> AllowDouble{
+      "fast-specular-double", cl::init(false),
+      cl::desc("Also compute double pow in single precision (without this, "
+               "only double calls with the afn flag are)")};
+
+  cl::opt<unsigned> MaxChain{
+      "fast-specular-max-chain", cl::init(DefaultMaxChainMultiplies),
+      cl::desc("Longest multiply chain used for an integer exponent")};
+};
+
+std::optional<CommandLine> &commandLine() {
+  static std::optional<CommandLine> Options;
+  return Options;
+}
+
+/// The LLVM release this process runs (LLVMGetVersion is C, stable across
+/// releases), against the one the plugin was built for.
+bool hostMatches() {
+  unsigned Major, Minor, Patch;
+  LLVMGetVersion(&Major, &Minor, &Patch);
+  if (Major == LLVM_VERSION_MAJOR)
+    return true;
+  fprintf(stderr,
+          "fastpow: this plugin was built for LLVM %d but is loaded into LLVM "
+          "%u.%u.%u; "
+          "build it with -DLLVM_DIR=/usr/lib/llvm-%u/lib/cmake/llvm\n",
+          LLVM_VERSION_MAJOR, Major, Minor, Patch, Major);
+  return false;
+}
+
+const bool HostMatches = [] {
+  bool Matches = hostMatches();
+  if (Matches)
+    commandLine().emplace();
+  return Matches;
+}();
+
+} // namespace
 
 /// The early run only takes what the IR already proves: a clamp in a helper
 /// not yet inlined would otherwise get a guard it does not need. The late
 /// run applies the policy and reports.
 static FastpowOptions pipelineOptions(bool Late) {
+  const CommandLine &CL = *commandLine();
   FastpowOptions Opts;
-  Opts.Policy = Late ? Policy.getValue() : MissingFactPolicy::Leave;
-  Opts.Core = Core;
-  Opts.AllowDouble = AllowDouble;
-  Opts.UseCostModel = CostModel;
-  Opts.MaxChainMultiplies = MaxChain;
-  Opts.OptInOnly = !FastSpecular;
+  Opts.Policy = Late ? CL.Policy.getValue() : MissingFactPolicy::Leave;
+  Opts.Core = CL.Core;
+  Opts.AllowDouble = CL.AllowDouble;
+  Opts.UseCostModel = CL.CostModel;
+  Opts.MaxChainMultiplies = CL.MaxChain;
+  Opts.OptInOnly = !CL.FastSpecular;
   Opts.ReportMissed = Late;
   return Opts;
 }
@@ -90,7 +133,8 @@ static FastpowOptions pipelineOptions(bool Late) {
 static bool parsePipelineElement(StringRef Name, FunctionPassManager &FPM) {
   if (!PassBuilder::checkParametrizedPassName(Name, "fastpow"))
     return false;
-  auto Opts = PassBuilder::parsePassParameters(parseFastpowOptions, Name, "fastpow");
+  auto Opts =
+      PassBuilder::parsePassParameters(parseFastpowOptions, Name, "fastpow");
   if (!Opts) {
     errs() << "fastpow: " << toString(Opts.takeError()) << "\n";
     return false;
@@ -121,17 +165,21 @@ static void registerCallbacks(PassBuilder &PB) {
         MPM.addPass(createModuleToFunctionPassAdaptor(
             FastpowPass(pipelineOptions(/*Late=*/false))));
       });
-  compat::registerOptimizerEarly(PB, [](ModulePassManager &MPM, OptimizationLevel) {
-    MPM.addPass(createModuleToFunctionPassAdaptor(
-        FastpowPass(pipelineOptions(/*Late=*/true))));
-    MPM.addPass(FastpowWidenColdPass());
-  });
-  compat::registerOptimizerLast(PB, [](ModulePassManager &MPM, OptimizationLevel) {
-    MPM.addPass(FastpowFinalizePass());
-  });
+  compat::registerOptimizerEarly(
+      PB, [](ModulePassManager &MPM, OptimizationLevel) {
+        MPM.addPass(createModuleToFunctionPassAdaptor(
+            FastpowPass(pipelineOptions(/*Late=*/true))));
+        MPM.addPass(FastpowWidenColdPass());
+      });
+  compat::registerOptimizerLast(PB,
+                                [](ModulePassManager &MPM, OptimizationLevel) {
+                                  MPM.addPass(FastpowFinalizePass());
+                                });
 }
 
 extern "C" LLVM_ATTRIBUTE_WEAK PassPluginLibraryInfo llvmGetPassPluginInfo() {
-  return {LLVM_PLUGIN_API_VERSION, "fastpow", LLVM_VERSION_STRING,
-          registerCallbacks};
+  // In another LLVM release, API version 0: the host refuses the plugin
+  // with its own error after ours, and never calls into it.
+  return {HostMatches ? LLVM_PLUGIN_API_VERSION : 0u, "fastpow",
+          LLVM_VERSION_STRING, HostMatches ? registerCallbacks : nullptr};
 }
