@@ -58,7 +58,8 @@ StringRef loweringName(const Plan &Pl) {
 }
 
 std::string exponentText(const Plan &Pl) {
-  bool Fmul = Pl.How == Strategy::Datapath && Pl.Mul == Multiplier::Fmul;
+  bool Fmul = (Pl.How == Strategy::Datapath || Pl.How == Strategy::Total) &&
+              Pl.Mul == Multiplier::Fmul;
   if (!Pl.ExponentIsConstant)
     return Fmul ? "run-time exponent, multiplied in float"
            : Pl.C == &WideCore ? "run-time exponent converted to 16.16"
@@ -91,7 +92,7 @@ SmallVector<StringRef, 8> leftOut(const Plan &Pl) {
     if (!F.BaseMayBeNegative)
       Pieces.push_back("negative-base handling");
     if (!F.BaseMayBeAboveOne)
-      Pieces.push_back("reciprocal for |x| > 1");
+      Pieces.push_back("|x| > 1 and infinite-base cases");
     if (!F.BaseMayBeNaN)
       Pieces.push_back("NaN-base check");
     if (!F.BaseMayBeSubnormal)

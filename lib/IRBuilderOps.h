@@ -90,6 +90,11 @@ public:
     Real Limit = litReal(C);
     return B.CreateSelect(B.CreateFCmpOLT(A, Limit), A, Limit);
   }
+  Real maxReal(Real A, float C) {
+    Real Limit = litReal(C);
+    return B.CreateSelect(B.CreateFCmpOGT(A, Limit), A, Limit);
+  }
+  Word realToBits(Real A) { return B.CreateBitCast(A, WordTy); }
   Word truncToWord(Real A) { return B.CreateFPToSI(A, WordTy); }
   Bool realIsZero(Real A) {
     return B.CreateFCmpOEQ(A, llvm::ConstantFP::get(A->getType(), 0.0));

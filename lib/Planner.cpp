@@ -61,8 +61,7 @@ Plan planTotal(Plan Pl, const FPRange &Base) {
   F.BaseMayBeNegative = Base.Lo <= 0.0;
   F.BaseMayBeAboveOne = MagHi > 1.0;
   F.BaseMayBeNaN = Base.MayBeNaN;
-  F.BaseMayBeSubnormal = F.BaseMayBeAboveOne ||
-                         (!Base.KnownNotSubnormal && MagLo < 0x1p-126 && MagHi > 0);
+  F.BaseMayBeSubnormal = !Base.KnownNotSubnormal && MagLo < 0x1p-126 && MagHi > 0;
   F.BaseMayBeZero = MagLo <= 0.0;
   F.BaseMayBeOne = MagLo <= 1.0 && MagHi >= 1.0;
   return Pl;

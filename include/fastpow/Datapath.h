@@ -15,7 +15,7 @@
 // uses a float type Real: toReal (signed int to float, rounded to nearest),
 // fmul, minReal(a, c) (a < c ? a : c, so c for a NaN a), truncToWord (float
 // to signed int, toward zero; only ever given values in [0, 2^31)),
-// realIsZero, bitsAreZero (the float the bits encode is +-0), bitsToReal,
+// maxReal(a, c) (a > c ? a : c), realToBits, realIsZero, bitsAreZero (the float the bits encode is +-0), bitsToReal,
 // and litReal.
 // Arithmetic wraps
 // modulo 2^32 (2^64 for Wide), shift amounts are always below the width.
@@ -235,6 +235,29 @@ typename Ops::Word fastpowBits(Ops &O, typename Ops::Word X,
       [&] { return O.bitsAreZero(X); }, [&] { return O.eq(S, O.lit(0)); }, F);
 }
 
+/// 2^-T for a signed T = s * -log2|x| (the total form, any finite nonzero
+/// x and any s): the fmul core's product clamped on both sides. Below -128
+/// the result overflows to +inf; results under 2^-64 are formed 2^64 larger
+/// and scaled back by one multiply, so that subnormal results round as the
+/// hardware rounds them (and flush where it flushes).
+template <class Ops>
+typename Ops::Word powOfNegLogSigned(Ops &O, typename Ops::Word NegLog,
+                                     typename Ops::Real S) {
+  const uint32_t Bias = 129u << 23; // T + Bias is never negative.
+  auto Product = O.name(O.fmul(O.toReal(NegLog), S), "fastpow.product");
+  auto Below = O.minReal(Product, float(190u << 23));
+  auto Clamped = O.maxReal(Below, -float(129u << 23));
+  auto T = O.name(O.truncToWord(Clamped), "fastpow.t");
+  auto Biased = O.add(T, O.lit(Bias));
+  auto Overflow = O.ult(Biased, O.lit(1u << 23));              // T < -128
+  auto Tiny = O.ult(O.lit(Bias + (64u << 23) - 1), Biased);   // T >= 64
+  auto Shifted = O.select(Tiny, O.sub(T, O.lit(64u << 23)), T);
+  auto R = twoToMinus(O, Shifted);
+  auto Scaled = O.fmul(O.bitsToReal(R), O.litReal(0x1p-64f));
+  R = O.select(Tiny, O.realToBits(Scaled), R);
+  return O.select(Overflow, O.lit(0x7F800000u), R);
+}
+
 /// The fmul core's datapath: bits of x^s for x in [0, 1] (float bits, -0
 /// included) and a float s >= 0 (+inf included). The same log and 2^eta
 /// segments as fastpowBits; only the multiply differs.
@@ -339,7 +362,7 @@ typename Ops::Word doubleExponentToFixed(Ops &O, typename Ops::Word FloatBits,
 
 /// pow for every float x and s (the "total" policy): the IEEE special cases
 /// exactly as C's pow defines them (F.9.4.4), the approximation elsewhere,
-/// through the fmul core on min(|x|, 1/|x|) and |s|.
+/// through the fmul core's segments on the signed log of |x| and s.
 /// Branch-free. \p F drops the handling of what the call site excludes.
 template <class Ops>
 typename Ops::Word fastpowTotalBits(Ops &O, typename Ops::Word X,
@@ -352,22 +375,26 @@ typename Ops::Word fastpowTotalBits(Ops &O, typename Ops::Word X,
   auto SNeg = O.ult(O.lit(k::MagMask), SBits);
   auto SInf = O.eq(SMag, O.lit(InfBits));
 
-  // x^s = (1/x)^-s: the core only ever sees a base in [0, 1].
+  // x^s = 2^-(s * -log2|x|), the log negative above 1: no reciprocal.
+  auto NegLog = negLogOfFloat(O, Mag, F);
+  auto R = powOfNegLogSigned(O, NegLog, O.bitsToReal(SBits));
+  // |x| = 0 and |x| = inf: 0 or inf by the sign of s (s = 0 comes last).
+  auto XBig = O.ult(O.lit(k::OneBits), Mag); // |x| > 1, inf, NaN.
   auto Invert = SNeg;
-  auto CoreBase = Mag;
-  if (F.BaseMayBeAboveOne) {
-    auto XBig = O.ult(O.lit(k::OneBits), Mag); // |x| > 1, inf, NaN.
-    CoreBase = O.select(XBig, O.recipBits(Mag), Mag);
-    Invert = O.xorB(XBig, SNeg);
+  if (F.BaseMayBeZero) {
+    auto XZero = O.eq(Mag, O.lit(0));
+    R = O.select(XZero, O.select(SNeg, O.lit(InfBits), O.lit(0)), R);
   }
-  SiteFacts CoreFacts = F;
-  CoreFacts.BaseMayBeZero = F.BaseMayBeZero || F.BaseMayBeAboveOne;
-  CoreFacts.ExponentMayBeZero = false; // Handled last, over everything.
-  auto R = fastpowFmulBits(O, CoreBase, O.bitsToReal(SMag), CoreFacts);
-  R = O.select(Invert, O.recipBits(R), R);
+  if (F.BaseMayBeAboveOne) {
+    Invert = O.xorB(XBig, SNeg);
+    auto XInf = O.eq(Mag, O.lit(InfBits));
+    R = O.select(XInf, O.select(SNeg, O.lit(0), O.lit(InfBits)), R);
+  }
+  auto MagIsOne = O.eq(Mag, O.lit(k::OneBits));
+  if (F.BaseMayBeOne) // |x| = 1: exactly 1 (its sign, for odd s, below).
+    R = O.select(MagIsOne, O.lit(k::OneBits), R);
 
   auto XIsOne = O.eq(X, O.lit(k::OneBits));
-  auto MagIsOne = O.eq(Mag, O.lit(k::OneBits));
   if (F.BaseMayBeNegative) {
     // Integer and odd exponents: the bits below the units digit are zero;
     // the units digit is odd. 2^24 and above are even integers.

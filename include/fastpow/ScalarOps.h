@@ -58,6 +58,8 @@ struct ScalarOps {
   static Real bitsToReal(Word A) { return floatOf(A); }
   static Real fmul(Real A, Real B) { return A * B; }
   static Real minReal(Real A, float C) { return A < C ? A : C; }
+  static Real maxReal(Real A, float C) { return A > C ? A : C; }
+  static Word realToBits(Real A) { return bitsOf(A); }
   static Word truncToWord(Real A) { return Word(int32_t(A)); }
   static Bool realIsZero(Real A) { return A == 0.0f; }
   static Bool bitsAreZero(Word A) { return floatOf(A) == 0.0f; }

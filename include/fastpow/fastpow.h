@@ -63,7 +63,8 @@ double fastpow_f64_fixed(double base, uint32_t s_fixed);
 double fastpow_f64(double base, double s);
 
 /* Every float x and s: IEEE special cases exactly as C's powf, the
- * approximation (fmul core on min(|x|, 1/|x|) and |s|) elsewhere. */
+ * approximation (the fmul core's segments on the signed log) elsewhere:
+ * within 0.0197 on [0, 1], 2^(0.0236 |s|) * 1.0171 - 1 relative outside. */
 float fastpowf_total(float x, float s);
 
 /* x^n by the multiply chain the pass emits for small integer exponents

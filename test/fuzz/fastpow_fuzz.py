@@ -42,6 +42,7 @@ CONFIGS = [
     ("leave", "-passes=fastpow<policy=leave>", None),
     ("o3", "-fast-specular -passes=default<O3>", "-passes=default<O3>"),
     ("total", "-passes=fastpow<policy=total;no-cost-model>", None),
+    ("no-chain", "-passes=fastpow<max-chain=0;no-cost-model>", None),
 ]
 
 SPECIAL_BASES = [0.0, -0.0, 1e-45, 1.1754942e-38, 1.1754944e-38, 2.0 ** -133,
@@ -53,7 +54,7 @@ SPECIAL_EXPONENTS = [0.0, -0.0, 2.0 ** -16, 1e-40, 0.5, 1.0, 2.0, 3.0, 4.2, 6.35
                      -2.5, math.inf, math.nan]
 CONST_EXPONENTS = [0.0, 0.5, 1.0, 2.0, 3.0, 0.004, 4.2, 6.35, 10.5, 35.0, 47.3,
                    60.0, 100.0, 255.99998, 256.0, 1000.0, 1425.0, -2.5, 1e6]
-FLAGS = ["", "nnan", "ninf", "nsz", "afn", "nnan ninf", "fast", "nnan afn"]
+FLAG_NAMES = ["nnan", "ninf", "nsz", "arcp", "contract", "afn", "reassoc"]
 
 
 def bits(f):
@@ -122,7 +123,12 @@ class Gen:
                 lines.append(f"  {h} = fptrunc float {v} to bfloat")
                 lines.append(f"  {t} = fpext bfloat {h} to float")
             elif op == 10:
-                lines.append(f"  {t} = fmul float {v}, {v}")
+                if self.rng.random() < 0.5:
+                    lines.append(f"  {t} = fmul float {v}, {v}")
+                else:  # a vector lane, as SLP packs clamps
+                    w = self.tmp()
+                    lines.append(f"  {w} = insertelement <4 x float> splat (float 0.5), float {v}, i32 2")
+                    lines.append(f"  {t} = extractelement <4 x float> {w}, i32 2")
             else:
                 lines.append(f"  {t} = fadd float {v}, {self.const()}")
             v = t
@@ -133,7 +139,9 @@ def make_function(gen, i):
     rng = gen.rng
     form = rng.choice(["llvm.pow", "powf", "powi"])
     runtime = rng.random() < 0.35
-    flags = rng.choice(FLAGS)
+    # Any subset of the fast-math flags, or all of them as 'fast'.
+    flags = "fast" if rng.random() < 0.1 else " ".join(
+        f for f in FLAG_NAMES if rng.random() < 0.25)
     body = []
     b = gen.base(body, rng.randrange(0, 4))
     if form == "powi":
@@ -357,7 +365,7 @@ def acceptable(meta, s_bits, base_bits, orig_bits, new_bits, reassociated, total
     if integer and int(s) % 2 == 0:
         b = abs(b)  # An even power drops the sign (InstCombine: powi(-x, 2k)).
     in_domain = (not math.isnan(b)) and 0 <= b <= 1 and not math.isnan(s) and s >= 0
-    if reassociated and "fast" in flags and abs(o) <= 1 and abs(n - o) <= BOUND:
+    if reassociated and (fast or "reassoc" in flags) and abs(o) <= 1 and abs(n - o) <= BOUND:
         return None
     if in_domain:
         err = abs(n - o) if not (math.isinf(o) or math.isnan(n)) else math.inf

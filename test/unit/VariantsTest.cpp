@@ -8,6 +8,7 @@
 
 #include <gtest/gtest.h>
 
+#include <cfloat>
 #include <cmath>
 #include <cstring>
 #include <vector>
@@ -137,9 +138,43 @@ TEST(Total, SignOnlyForOddIntegers) {
       EXPECT_FALSE(std::signbit(fastpowf_total(X, S))) << X << "^" << S;
 }
 
-TEST(Total, NegativeExponentIsReciprocal) {
-  for (float X : {0.25f, 0.5f, 0.9f})
-    EXPECT_EQ(fastpowf_total(X, -3.5f), 1.0f / fastpowf_total(X, 3.5f));
+// No reciprocal: results from 2^126 to the top of float's range stay
+// finite, those below 2^-126 are subnormal rather than 0, and no
+// intermediate is subnormal (so FTZ/DAZ cannot turn 1e38^0.25 into inf).
+TEST(Total, WholeRangeOfResults) {
+  EXPECT_NEAR(fastpowf_total(2.0f, 127.0f), 0x1p127, 0x1p127 * 1e-6);
+  EXPECT_NEAR(fastpowf_total(FLT_MAX, 1.0f), FLT_MAX, FLT_MAX * 1e-6);
+  EXPECT_NEAR(fastpowf_total(2.0f, -130.0f), 0x1p-130, 0x1p-130 * 1e-6);
+  EXPECT_NEAR(fastpowf_total(1e38f, 0.25f), std::pow(1e38, 0.25), 1e9 * 0.05);
+  EXPECT_EQ(fastpowf_total(4.0f, 65.0f), INFINITY);
+  EXPECT_EQ(bitsOf(fastpowf_total(0.5f, 151.0f)), 0u);
+}
+
+// The relative bound outside [0, 1]: with d the largest error of the
+// log's segments (in log2 units) and e the largest relative error of the
+// 2^y segments, both found here over every fraction, x^s is within
+// 2^(|s| d) (1 + e) - 1 of pow, relative, wherever the result is normal.
+TEST(Total, RelativeBoundOutsideTheUnitInterval) {
+  ScalarOps O;
+  double LogError = 0, ExpError = 0;
+  for (uint32_t Frac = 0; Frac < (1u << 23); ++Frac) {
+    uint32_t X = k::OneBits | Frac; // x in [1, 2): -log2 x in (-1, 0].
+    double Approx = double(int32_t(negLogOfFloat(O, X, SiteFacts()))) * 0x1p-23;
+    LogError = std::max(LogError, std::fabs(Approx + std::log2(double(floatOf(X)))));
+    double Pow2 = double(floatOf(twoToMinus(O, Frac))); // 2^-(Frac/2^23)
+    ExpError = std::max(ExpError, std::fabs(Pow2 / std::exp2(-double(Frac) * 0x1p-23) - 1));
+  }
+  EXPECT_LT(LogError, 0.0236); // The documented figures (docs/ACCURACY.md).
+  EXPECT_LT(ExpError, 0.0171);
+  for (float S : {0.25f, 0.5f, 1.5f, 3.7f, 10.25f, 40.5f, -0.5f, -3.7f, -10.25f})
+    for (uint32_t B = 0x3F800001u; B < 0x7F000000u; B += 40009) {
+      float X = floatOf(B);
+      double Want = std::pow(double(X), double(S));
+      if (Want > 3e38 || Want < 0x1p-126)
+        continue;
+      double Bound = std::exp2(std::fabs(S) * LogError) * (1 + ExpError) - 1 + 1e-5;
+      ASSERT_LE(std::fabs(fastpowf_total(X, S) / Want - 1), Bound) << X << "^" << S;
+    }
 }
 
 TEST(Chain, MatchesPowWithinUlps) {

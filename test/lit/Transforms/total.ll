@@ -3,15 +3,19 @@
 ; RUN: %fastpow-opt -passes='fastpow<policy=total;no-cost-model>' -pass-remarks=fastpow -S %s 2>%t.remarks | FileCheck %s
 ; RUN: FileCheck --check-prefix=REMARK %s < %t.remarks
 
-; Nothing known: reciprocal for |x| > 1, the sign of negative bases (NaN for
-; a non-integer s), NaN inputs. No branch, no call.
+; Nothing known: the signed product (the log is negative above 1; no
+; reciprocal), overflow to inf, subnormal results scaled by 2^-64, the sign
+; of negative bases (NaN for a non-integer s), NaN inputs. No branch, no
+; call, no division.
 ; REMARK: replaced 'powf' (lowering total-branch-free, exponent 6.35, max abs error 0.0197)
 ; CHECK-LABEL: @anything(
 ; CHECK-NOT:   br
 ; CHECK-NOT:   call float @powf
-; CHECK:       fdiv float 1.000000e+00
-; CHECK:       fmul float %{{.*}}, 0x4019666660000000
-; CHECK:       fdiv float 1.000000e+00
+; CHECK-NOT:   fdiv
+; CHECK:       %fastpow.product = fmul float %{{.*}}, 0x4019666660000000
+; CHECK:       fcmp ogt float %{{.*}}, 0xC1D0200000000000
+; CHECK:       fmul float %{{.*}}, 0x3BF0000000000000
+; CHECK:       select i1 %{{.*}}, i32 2139095040
 ; CHECK:       select i1 %{{.*}}, i32 2143289344
 ; CHECK:       ret float
 define float @anything(float %x) {
@@ -21,7 +25,7 @@ define float @anything(float %x) {
 
 ; Clamped from below, away from 0 (so neither negative, -0 nor NaN): no
 ; sign or NaN handling.
-; REMARK: replaced 'powf' (lowering total-branch-free, exponent 6.35, max abs error 0.0197; left out: negative-base handling, NaN-base check)
+; REMARK: replaced 'powf' (lowering total-branch-free, exponent 6.35, max abs error 0.0197; left out: negative-base handling, NaN-base check, subnormal renormalization)
 ; CHECK-LABEL: @positive(
 ; CHECK-NOT:   2143289344
 ; CHECK-NOT:   -2147483648
@@ -47,11 +51,11 @@ define float @proven(float %x) {
 ; CHECK-LABEL: @runtime(
 ; CHECK-NOT:   br
 ; CHECK:       %fastpow.s = bitcast float %s to i32
-; |s| multiplies the log as it is: no exponent register, no 64-bit multiply.
-; CHECK:       %[[ABS:.*]] = and i32 %fastpow.s, 2147483647
+; s multiplies the signed log as it is: no exponent register, no 64-bit
+; multiply, no reciprocal.
 ; CHECK-NOT:   mul {{.*}}i64
-; CHECK:       %[[SABS:.*]] = bitcast i32 %[[ABS]] to float
-; CHECK:       fmul float %{{.*}}, %[[SABS]]
+; CHECK:       %fastpow.product = fmul float %{{.*}}, %s
+; CHECK-NOT:   fdiv
 ; CHECK:       ret float
 define float @runtime(float %x, float %s) {
   %r = call float @powf(float %x, float %s)
