@@ -118,10 +118,14 @@ class Gen:
                 h = self.tmp()
                 lines.append(f"  {h} = fptrunc float {v} to half")
                 lines.append(f"  {t} = fpext half {h} to float")
-            elif op == 9:  # through bfloat and back (float's exponent range)
+            elif op == 9:  # through bfloat or double and back
                 h = self.tmp()
-                lines.append(f"  {h} = fptrunc float {v} to bfloat")
-                lines.append(f"  {t} = fpext bfloat {h} to float")
+                if self.rng.random() < 0.5:
+                    lines.append(f"  {h} = fptrunc float {v} to bfloat")
+                    lines.append(f"  {t} = fpext bfloat {h} to float")
+                else:
+                    lines.append(f"  {h} = fpext float {v} to double")
+                    lines.append(f"  {t} = fptrunc double {h} to float")
             elif op == 10:
                 if self.rng.random() < 0.5:
                     lines.append(f"  {t} = fmul float {v}, {v}")
@@ -154,9 +158,19 @@ def make_function(gen, i):
         call = f"call {flags} float {callee}(float {b}, float {s})"
         sig = "float %x, float %s" if runtime else "float %x"
     text = "\n".join(body)
+    # Facts the pass may use that the twin does not state: an assumed bound
+    # on the base (inputs breaking it are skipped), and nofpclass(nan) on x.
+    assume = rng.choice([None, None, "oge 0.0", "ole 1.0"])
+    facts = ""
+    if assume:
+        facts = (f"  %assumed = fcmp {assume.split()[0]} float {b}, {assume.split()[1]}\n"
+                 f"  call void @llvm.assume(i1 %assumed)\n")
+    nonan = rng.random() < 0.15
+    psig = sig.replace("float %x", "float nofpclass(nan) %x") if nonan else sig
     fn = (f"define float @base{i}({sig}) {{\n{text}\n  ret float {b}\n}}\n"
-          f"define float @pow{i}({sig}) {{\n{text}\n  %r = {call}\n  ret float %r\n}}\n")
-    meta = {"form": form, "runtime": runtime, "flags": flags.split(), "exponent": None}
+          f"define float @pow{i}({psig}) {{\n{text}\n{facts}  %r = {call}\n  ret float %r\n}}\n")
+    meta = {"form": form, "runtime": runtime, "flags": flags.split(), "exponent": None,
+            "assume": assume, "nonan": nonan}
     if not runtime:
         meta["exponent"] = int(exponent) if form == "powi" else struct.unpack(
             "<d", struct.pack("<Q", int(s, 16)))[0]
@@ -297,11 +311,26 @@ def driver(metas, xs, ss, ns):
         else:
             out += [f"  %sb{i} = add i32 0, 0"]
             args = f"float %x{i}"
-        out += [f"  %b{i} = call float @base{i}({args})", f"  %r{i} = call float @pow{i}({args})",
+        # The pow function is called only where its facts hold (an assume
+        # broken, or a NaN for nofpclass(nan), would be undefined).
+        ok = "true"
+        out += [f"  %b{i} = call float @base{i}({args})"]
+        if m["assume"]:
+            pred, bound = m["assume"].split()
+            out += [f"  %ok{i}a = fcmp {pred} float %b{i}, {bound}"]
+            ok = f"%ok{i}a"
+        if m["nonan"]:
+            out += [f"  %ok{i}n = fcmp ord float %x{i}, 0.0", f"  %ok{i}b = and i1 {ok}, %ok{i}n"]
+            ok = f"%ok{i}b"
+        out += [f"  br i1 {ok}, label %call{i}, label %join{i}", f"call{i}:",
+                f"  %rc{i} = call float @pow{i}({args})", f"  br label %join{i}", f"join{i}:",
+                f"  %r{i} = phi float [ %rc{i}, %call{i} ], [ 0x7FF8000000000000, %loop{i} ]",
                 f"  %bb{i} = bitcast float %b{i} to i32", f"  %rb{i} = bitcast float %r{i} to i32",
                 f"  call i32 (ptr, ...) @printf(ptr @fmt, i32 {i}, i32 %xb{i}, i32 %sb{i}, i32 %bb{i}, i32 %rb{i})",
                 f"  %jn{i} = add i64 %j{i}, 1", f"  %c{i} = icmp eq i64 %jn{i}, {len(xs)}",
                 f"  br i1 %c{i}, label %done{i}, label %loop{i}", f"done{i}:"]
+        out[out.index(f"loop{i}:") + 1] = out[out.index(f"loop{i}:") + 1].replace(
+            f"[ %jn{i}, %loop{i} ]", f"[ %jn{i}, %join{i} ]")
     out += ["  ret i32 0", "}"]
     return "\n".join(out) + "\n"
 
@@ -331,7 +360,7 @@ def special(v):
     return v == 0 or abs(v) == 1 or math.isinf(v) or math.isnan(v)
 
 
-def acceptable(meta, s_bits, base_bits, orig_bits, new_bits, reassociated, total=False):
+def acceptable(meta, x_bits, s_bits, base_bits, orig_bits, new_bits, reassociated, total=False):
     """None if the transformed result is allowed, else why not. With
     \p reassociated, LLVM itself may have rewritten the base before the pass
     saw it (powi(x * x, n) to powi(x, 2n) under reassoc, the sign of an even
@@ -340,6 +369,12 @@ def acceptable(meta, s_bits, base_bits, orig_bits, new_bits, reassociated, total
     if orig_bits == new_bits:
         return None
     b, o, n = flt(base_bits), flt(orig_bits), flt(new_bits)
+    if meta["nonan"] and math.isnan(flt(x_bits)):
+        return None  # x is poison.
+    if meta["assume"] == "oge 0.0" and not b >= 0:
+        return None  # The assumption does not hold: undefined.
+    if meta["assume"] == "ole 1.0" and not b <= 1:
+        return None
     if math.isnan(o) and math.isnan(n):
         return None
     flags = set(meta["flags"])
@@ -436,7 +471,7 @@ def main():
                 for key, (base_bits, orig_bits) in original.items():
                     i, _, s_hex = key
                     inputs += 1
-                    why = acceptable(metas[i], int(s_hex, 16), base_bits, orig_bits,
+                    why = acceptable(metas[i], int(key[1], 16), int(s_hex, 16), base_bits, orig_bits,
                                      transformed[key][1], reassociated=baseline is not None,
                                      total=name == "total")
                     if why:
