@@ -34,14 +34,20 @@ find_program(FASTPOW_LIT NAMES lit lit.py
 
 option(FASTPOW_BUILD_TESTS "Build the tests" ON)
 option(FASTPOW_BUILD_BENCHMARKS "Build the benchmarks" ON)
-# The sanitizer build of the test command: the runtime and every host
-# program under AddressSanitizer and UBSan, the plugin (which opt and clang
-# load, uninstrumented) under UBSan, every finding fatal.
+# The sanitizer build of the test command: the plugin, the runtime and every
+# host program under AddressSanitizer and UBSan, every finding fatal. opt
+# and clang are not instrumented, so whatever runs them with the plugin
+# preloads ASan's runtime (FASTPOW_TOOL_ENV; LLVM's own deliberate leaks at
+# exit are not ours to report).
 option(FASTPOW_SANITIZE "Build with AddressSanitizer and UBSan" OFF)
+set(FASTPOW_TOOL_ENV)
 if(FASTPOW_SANITIZE)
   set(FASTPOW_UBSAN -fsanitize=undefined -fno-sanitize-recover=all)
   add_compile_options(-fsanitize=address ${FASTPOW_UBSAN} -fno-omit-frame-pointer)
   add_link_options(-fsanitize=address ${FASTPOW_UBSAN})
+  execute_process(COMMAND ${CMAKE_CXX_COMPILER} -print-file-name=libasan.so
+                  OUTPUT_VARIABLE FASTPOW_ASAN_RUNTIME OUTPUT_STRIP_TRAILING_WHITESPACE)
+  set(FASTPOW_TOOL_ENV LD_PRELOAD=${FASTPOW_ASAN_RUNTIME} ASAN_OPTIONS=detect_leaks=0)
 endif()
 
 include_directories(${CMAKE_SOURCE_DIR}/include)

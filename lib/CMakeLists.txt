@@ -20,10 +20,8 @@ if(NOT LLVM_ENABLE_RTTI)
 endif()
 target_compile_options(Fastpow PRIVATE -Wall -Wextra -Wno-unused-parameter)
 if(FASTPOW_SANITIZE)
-  # ASan needs its runtime first in the process, which opt and clang are
-  # not built for; UBSan's loads with the plugin. vptr checks need RTTI.
-  target_compile_options(Fastpow PRIVATE -fno-sanitize=address -fno-sanitize=vptr)
-  target_link_options(Fastpow PRIVATE -fno-sanitize=address)
+  # vptr checks need RTTI, which LLVM is built without.
+  target_compile_options(Fastpow PRIVATE -fno-sanitize=vptr)
 endif()
 set_target_properties(Fastpow PROPERTIES PREFIX "lib" OUTPUT_NAME "Fastpow")
 

@@ -14,6 +14,6 @@ add_test(NAME ci-runs-readme-command
 foreach(other 19 20 21 22)
   if(NOT other EQUAL LLVM_VERSION_MAJOR AND EXISTS /usr/lib/llvm-${other}/bin/opt)
     add_test(NAME wrong-llvm-${other}
-      COMMAND sh -c "out=$(/usr/lib/llvm-${other}/bin/opt -load-pass-plugin=$<TARGET_FILE:Fastpow> -passes=verify -disable-output /dev/null 2>&1); rc=$?; echo \"$out\"; [ $rc -ne 0 ] && [ $rc -lt 128 ] && echo \"$out\" | grep -q -e 'fastpow: this plugin was built for LLVM' -e 'Could not load library'")
+      COMMAND ${CMAKE_COMMAND} -E env ${FASTPOW_TOOL_ENV} sh -c "out=$(/usr/lib/llvm-${other}/bin/opt -load-pass-plugin=$<TARGET_FILE:Fastpow> -passes=verify -disable-output /dev/null 2>&1); rc=$?; echo \"$out\"; [ $rc -ne 0 ] && [ $rc -lt 128 ] && echo \"$out\" | grep -q -e 'fastpow: this plugin was built for LLVM' -e 'Could not load library'")
   endif()
 endforeach()

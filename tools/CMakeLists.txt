@@ -4,7 +4,7 @@
 function(fastpow_compile_kernel)
   cmake_parse_arguments(K "" "OUTPUT;SOURCE;PREFIX" "FLAGS" ${ARGN})
   add_custom_command(OUTPUT ${K_OUTPUT}
-    COMMAND ${FASTPOW_CLANG} ${FASTPOW_CLANG_PLUGIN_FLAGS} ${K_FLAGS}
+    COMMAND ${CMAKE_COMMAND} -E env ${FASTPOW_TOOL_ENV} ${FASTPOW_CLANG} ${FASTPOW_CLANG_PLUGIN_FLAGS} ${K_FLAGS}
             "-DKERNEL(n)=${K_PREFIX}_\#\#n" -fPIC -c ${K_SOURCE} -o ${K_OUTPUT}
     DEPENDS ${K_SOURCE} Fastpow
     COMMENT "Compiling ${K_PREFIX} kernels with clang ${K_FLAGS}"

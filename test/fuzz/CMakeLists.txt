@@ -14,3 +14,7 @@ add_test(NAME corpus
   COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/corpus.py
           --bindir ${LLVM_TOOLS_BINARY_DIR} --plugin $<TARGET_FILE:Fastpow>
           "--clang-plugin-flags=${FASTPOW_CLANG_PLUGIN_FLAGS_STR}" --root ${CMAKE_SOURCE_DIR})
+
+if(FASTPOW_TOOL_ENV)
+  set_tests_properties(fuzz-differential corpus PROPERTIES ENVIRONMENT "${FASTPOW_TOOL_ENV}")
+endif()

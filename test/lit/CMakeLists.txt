@@ -8,6 +8,7 @@ endif()
 # The plugin path is known only at generate time: configure, then expand.
 set(FASTPOW_PLUGIN_PATH "$<TARGET_FILE:Fastpow>")
 list(JOIN FASTPOW_CLANG_PLUGIN_FLAGS " " FASTPOW_CLANG_PLUGIN_FLAGS_STR)
+list(JOIN FASTPOW_TOOL_ENV " " FASTPOW_TOOL_ENV_STR)
 configure_file(lit.site.cfg.py.in ${CMAKE_CURRENT_BINARY_DIR}/lit.site.cfg.py.tmp @ONLY)
 file(GENERATE OUTPUT ${CMAKE_CURRENT_BINARY_DIR}/lit.site.cfg.py
      INPUT ${CMAKE_CURRENT_BINARY_DIR}/lit.site.cfg.py.tmp)

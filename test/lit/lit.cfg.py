@@ -12,6 +12,9 @@ config.test_exec_root = config.fastpow_lit_obj_root
 
 config.environment["PATH"] = os.pathsep.join(
     [config.llvm_tools_dir, config.environment.get("PATH", "")])
+for assignment in config.tool_env:
+    key, value = assignment.split("=", 1)
+    config.environment[key] = value
 
 config.substitutions.append(
     ("%fastpow-opt", f"opt -load-pass-plugin={config.plugin}"))
