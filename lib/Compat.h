@@ -36,12 +36,22 @@ namespace fastpow {
 namespace compat {
 
 /// ValueTracking's FP class query; LLVM 21 moved Depth behind the query.
+/// Before LLVM 22 it is asked without assumptions: LLVM 19 concludes from
+/// llvm.assume(fabs(minnum(x, c)) >= 0) that the value is never positive
+/// (found by the differential fuzzer); the range analysis reads assumes
+/// itself.
 inline llvm::KnownFPClass knownFPClass(const llvm::Value *V,
                                        const llvm::SimplifyQuery &SQ) {
-#if LLVM_VERSION_MAJOR >= 21
+#if LLVM_VERSION_MAJOR >= 22
   return llvm::computeKnownFPClass(V, llvm::fcAllFlags, SQ);
 #else
-  return llvm::computeKnownFPClass(V, llvm::fcAllFlags, /*Depth=*/0, SQ);
+  llvm::SimplifyQuery WithoutAssumes = SQ;
+  WithoutAssumes.AC = nullptr;
+#if LLVM_VERSION_MAJOR >= 21
+  return llvm::computeKnownFPClass(V, llvm::fcAllFlags, WithoutAssumes);
+#else
+  return llvm::computeKnownFPClass(V, llvm::fcAllFlags, /*Depth=*/0, WithoutAssumes);
+#endif
 #endif
 }
 

@@ -88,5 +88,18 @@ define double @double_cube(double %x) {
   ret double %t
 }
 
+; An assumed lower bound adds nothing above 1: the guard stays (LLVM 19's
+; computeKnownFPClass took this base for never positive).
+; CHECK-LABEL: @assumed_nonnegative(
+; CHECK:       fcmp ole float %{{.*}}, 1.000000e+00
+define float @assumed_nonnegative(float %x) {
+  %m = call float @llvm.minnum.f32(float %x, float 0x37A16C2000000000)
+  %a = call float @llvm.fabs.f32(float %m)
+  %nonneg = fcmp oge float %a, 0.0
+  call void @llvm.assume(i1 %nonneg)
+  %r = call float @llvm.pow.f32(float %a, float 3.5)
+  ret float %r
+}
+
 declare float @powf(float, float)
 declare double @pow(double, double)
