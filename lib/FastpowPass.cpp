@@ -80,7 +80,7 @@ std::string guardText(const Plan &Pl) {
   if (Pl.GuardNaN)
     Checks.push_back("x not NaN");
   if (Pl.GuardExponent)
-    Checks.push_back(Pl.Mul == Multiplier::Fmul ? "s >= 0" : "0 <= s < 256");
+    Checks.push_back(Pl.Mul == Multiplier::Fmul ? "0 <= s < 65536" : "0 <= s < 256");
   return "guarded by " + join(Checks, ", ") + "; the original call otherwise";
 }
 

@@ -167,18 +167,21 @@ Value *emitGuardCondition(IRBuilderBase &B, const PowCall &P, const Plan &Pl) {
   if (Pl.GuardExponent) {
     Value *S = B.CreateFreeze(P.exponent());
     if (S->getType()->isIntOrIntVectorTy() && Pl.Mul == Multiplier::Fmul) {
-      Checks.push_back(B.CreateICmpSGE(S, ConstantInt::get(S->getType(), 0)));
+      // Signed n in [0, 65536); narrow types are widened first.
+      if (S->getType()->getScalarSizeInBits() < 32)
+        S = B.CreateSExt(S, withShapeOf(B.getInt32Ty(), S->getType()));
+      Checks.push_back(B.CreateICmpULT(S, ConstantInt::get(S->getType(), 65536)));
     } else if (S->getType()->isIntOrIntVectorTy()) {
       // Signed n in [0, 256); narrow types are widened first so 256 fits.
       if (S->getType()->getScalarSizeInBits() < 32)
         S = B.CreateSExt(S, withShapeOf(B.getInt32Ty(), S->getType()));
       Checks.push_back(B.CreateICmpULT(S, ConstantInt::get(S->getType(), 256)));
     } else {
-      // Ordered: a NaN exponent takes the call. The fmul core has no upper
-      // limit (s = +inf included).
+      // Ordered: a NaN exponent takes the call.
+      double Limit = Pl.Mul == Multiplier::Fmul ? WideCore.ExponentLimit
+                                                : PaperCore.ExponentLimit;
       Checks.push_back(B.CreateFCmpOGE(S, ConstantFP::get(S->getType(), 0.0)));
-      if (Pl.Mul != Multiplier::Fmul)
-        Checks.push_back(B.CreateFCmpOLT(S, ConstantFP::get(S->getType(), 256.0)));
+      Checks.push_back(B.CreateFCmpOLT(S, ConstantFP::get(S->getType(), Limit)));
     }
   }
   // Lane checks are and-ed as vectors and reduced once; a scalar check (a

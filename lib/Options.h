@@ -20,7 +20,7 @@ enum class MissingFactPolicy {
 
 /// The fixed-point multiply of the paper, or the float one (Datapath.h).
 enum class CoreChoice {
-  Fmul,  // 8.23 log times s in float; every s >= 0.
+  Fmul,  // 8.23 log times s in float; s < 65536.
   Paper, // Bit-exact paper datapath (8.16), the wide core above 256.
 };
 

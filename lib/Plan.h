@@ -26,7 +26,7 @@ enum class Strategy {
 
 /// How s * -log2(x) is formed (Strategy::Datapath, float calls).
 enum class Multiplier {
-  Fmul,  // The log in float times s in float: any s >= 0 (the default).
+  Fmul,  // The log in float times s in float: s < 65536 (the default).
   Paper, // The paper's 8.16 x 8.16 integer multiply: s < 256.
   Wide,  // 8.23 x 16.16: s in [256, 65536), under variant=paper.
 };
@@ -48,7 +48,7 @@ struct Plan {
   bool GuardLow = false;      // x >= 0
   bool GuardHigh = false;     // x <= 1
   bool GuardNaN = false;      // x is not NaN (when both bounds are proven)
-  bool GuardExponent = false; // s >= 0 (Fmul), else 0 <= s < 256, run-time s
+  bool GuardExponent = false; // 0 <= s < 65536 (Fmul) or 256, run-time s
 
   SiteFacts Facts;
 

@@ -153,21 +153,21 @@ Decision planPow(const PowCall &P, const TargetLibraryInfo &TLI,
   bool TotalAllowed = Opts.Policy == MissingFactPolicy::Total && !Pl.IsDouble &&
                       !P.hasIntegerExponent();
 
-  // The exponent must fit the multiplier: the fmul core takes every s > 0;
-  // the fixed-point cores constants below 65536 (256 for double) and
-  // run-time exponents below 256, behind a guard.
+  // The exponent must fit the multiplier: constants below 65536 (256 for
+  // double); run-time exponents behind a guard, below 65536 for the fmul
+  // core and 256 for the paper's. (Beyond 65536 the log's last-ulp error
+  // next to 1 outgrows the bound: (1 - 2^-23)^(5.6e6) would be 0.12 off.)
   bool Fmul = !Pl.IsDouble && Opts.Core == CoreChoice::Fmul;
   Pl.Mul = Fmul ? Multiplier::Fmul : Multiplier::Paper;
   if (S) {
     double Limit = Pl.IsDouble ? PaperCore.ExponentLimit : WideCore.ExponentLimit;
-    if (!(*S > 0 && (Fmul || *S < Limit))) {
+    if (!(*S > 0 && *S < Limit)) {
       if (TotalAllowed)
         return costed(P, planTotal(Pl, Base), TTI, InLoop, Opts.UseCostModel);
       return Decision::leave(
           "ExponentOutOfRange",
-          std::string(Fmul ? "the exponent is not positive"
-                           : std::string("the exponent is outside (0, ") +
-                                 (Pl.IsDouble ? "256" : "65536") + ")") +
+          std::string("the exponent is outside (0, ") +
+              (Pl.IsDouble ? "256" : "65536") + ")" +
               (Pl.IsDouble ? "" : "; policy=total takes it"));
     }
     if (!Fmul) {

@@ -64,7 +64,7 @@ struct CommandLine {
       "fast-specular-variant", cl::init(CoreChoice::Fmul),
       cl::desc("How s * log2(x) is multiplied in float pow calls"),
       cl::values(clEnumValN(CoreChoice::Fmul, "fmul",
-                            "the log in float times s: every s >= 0, no "
+                            "the log in float times s: s < 65536, no "
                             "64-bit multiply (default)"),
                  clEnumValN(CoreChoice::Paper, "paper",
                             "the paper's 8.16 integer datapath, bit for bit "

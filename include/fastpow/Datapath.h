@@ -137,7 +137,8 @@ inline constexpr Core WideCore{0, 16, 0xFFFFFFFFu, 65536.0};
 /// The fmul core multiplies in float instead: the 8.23 log converted to
 /// float times s itself, clamped to 126 * 2^23 and truncated back to 16.23.
 /// No exponent register and no 64-bit multiply (which vector units lack),
-/// every s >= 0 (infinity included) is in range, and the log keeps all 23
+/// it takes s below 65536 like the wide core (the log's last-ulp error next
+/// to 1, times s, limits it; the total form goes beyond), and the log keeps all 23
 /// fraction bits. Float rounding moves T by at most 2^-17 of itself.
 constexpr float FmulProductLimit = float(126u << 23);
 
@@ -259,7 +260,7 @@ typename Ops::Word powOfNegLogSigned(Ops &O, typename Ops::Word NegLog,
 }
 
 /// The fmul core's datapath: bits of x^s for x in [0, 1] (float bits, -0
-/// included) and a float s >= 0 (+inf included). The same log and 2^eta
+/// included) and a float s >= 0 (the pass keeps s below 65536). The same log and 2^eta
 /// segments as fastpowBits; only the multiply differs.
 template <class Ops>
 typename Ops::Word fastpowFmulBits(Ops &O, typename Ops::Word X,

@@ -52,8 +52,8 @@ float fastpowf_wide(float base, float s);
 
 /* The fmul core (the pass's default for float): the same log and 2^eta
  * segments with the full 8.23 log, multiplied by s in float, for base in
- * [0, 1] and any s >= 0 (+inf included): no exponent register, no range
- * limit on s. */
+ * [0, 1] and s in [0, 65536), where the bound holds (it computes any s >= 0):
+ * no exponent register. */
 uint32_t fastpow_fmul_bits(uint32_t base_bits, float s);
 float fastpowf_fmul(float base, float s);
 

@@ -157,7 +157,7 @@ struct Build {
     return S >= 256.0f ? fastpowf_wide(X, S) : fastpowf(X, S);
   }
   /// Whether a run-time exponent takes the fast path.
-  bool exponentInRange(float S) const { return S >= 0 && (Fmul || S < 256); }
+  bool exponentInRange(float S) const { return S >= 0 && S < (Fmul ? 65536 : 256); }
 };
 
 // A Build of the kernels compiled with prefix P (fast_ or paper_).

@@ -16,6 +16,7 @@ under lli on crossed special and random inputs. The oracle, per input:
   - outside it, the original's bits (guard, leave); under policy=total, the
     original's bits on IEEE special inputs (no bound is promised elsewhere
     outside [0, 1] yet);
+  - (bases also come through phis, assumed bounds and nofpclass(nan));
   - inputs that make the original poison (nnan/ninf violated) are skipped;
   - under -O3 with 'fast' calls LLVM may rewrite the base first (see
     acceptable), where a result within the bound of the baseline's counts.
@@ -87,7 +88,7 @@ class Gen:
         """Emits a random base expression of %x; returns its value."""
         v = "%x"
         for _ in range(depth):
-            op = self.rng.randrange(12)
+            op = self.rng.randrange(13)
             t = self.tmp()
             if op in (0, 1):  # minnum/maxnum clamp, either operand order
                 f = self.rng.choice(["minnum", "maxnum", "minimum", "maximum"])
@@ -133,6 +134,18 @@ class Gen:
                     w = self.tmp()
                     lines.append(f"  {w} = insertelement <4 x float> splat (float 0.5), float {v}, i32 2")
                     lines.append(f"  {t} = extractelement <4 x float> {w}, i32 2")
+            elif op == 12:  # a phi of two arms, the value on one of them
+                self.n += 1
+                k, c = self.n, self.tmp()
+                pred = self.rng.choice(["olt", "ogt", "uge"])
+                lines.append(f"  {c} = fcmp {pred} float {v}, {self.const()}")
+                lines.append(f"  br i1 {c}, label %then{k}, label %else{k}")
+                lines.append(f"then{k}:")
+                lines.append(f"  br label %join{k}")
+                lines.append(f"else{k}:")
+                lines.append(f"  br label %join{k}")
+                lines.append(f"join{k}:")
+                lines.append(f"  {t} = phi float [ {v}, %then{k} ], [ {self.const()}, %else{k} ]")
             else:
                 lines.append(f"  {t} = fadd float {v}, {self.const()}")
             v = t

@@ -221,9 +221,21 @@ TEST(Chain, CostModel) {
 TEST(Fmul, ErrorForEveryExponentRange) {
   // One bound from tiny s to far beyond the 8.16 register.
   for (float S : {0.01f, 0.5f, 4.2f, 6.35f, 60.0f, 255.99998f, 256.0f, 1425.0f,
-                  65535.0f, 1e6f, 1e30f})
+                  65535.0f})
     EXPECT_LE(maxErrorOverFloats(fastpowf_fmul, S, 101), fastpow_max_abs_error())
         << "s = " << S;
+  // Next to 1 the log is off by its last ulp, which s multiplies: within
+  // the bound below 65536 (the range the pass uses), not far beyond it.
+  double NearOne = 0;
+  for (uint32_t B = k::OneBits - 4096; B < k::OneBits; ++B)
+    for (float S : {1000.0f, 20000.0f, 65535.0f}) {
+      float X = floatOf(B);
+      NearOne = std::max(NearOne, std::fabs(double(fastpowf_fmul(X, S)) -
+                                            std::pow(double(X), double(S))));
+    }
+  EXPECT_LE(NearOne, fastpow_max_abs_error());
+  EXPECT_GT(std::fabs(fastpowf_fmul(1.0f - 0x1p-23f, 5.6e6f) - std::pow(1 - 0x1p-23, 5.6e6)),
+            0.1);
 }
 
 TEST(Fmul, MonotonicInTheBase) {

@@ -1,6 +1,8 @@
 ; The default fmul core: the 8.23 log in float times s, clamped to 126 * 2^23
-; and truncated to 16.23; every s >= 0 is in range, so a run-time exponent
-; needs only s >= 0 and constants above 256 need no wide core.
+; and truncated to 16.23. There is no exponent register: a run-time
+; exponent needs no conversion, and constants above 256 need no wide core.
+; Like the wide core it takes s below 65536: beyond, the log's last-ulp
+; error next to 1, times s, outgrows the bound.
 ; RUN: %fastpow-opt -passes=fastpow -pass-remarks=fastpow -pass-remarks-missed=fastpow -S %s 2>%t.remarks | FileCheck %s
 ; RUN: FileCheck --check-prefix=REMARK %s < %t.remarks
 
@@ -21,12 +23,14 @@ define float @mirror(float %x) {
   ret float %r
 }
 
-; A run-time exponent is used as it is: s >= 0 (ordered, so not NaN) is the
-; whole check; s == 0 keeps its case.
-; REMARK: replaced 'powf' (lowering guarded-inline-fmul, run-time exponent, multiplied in float, max abs error 0.0197; guarded by s >= 0; the original call otherwise)
+; A run-time exponent is used as it is, behind 0 <= s < 65536 (ordered, so
+; not NaN); s == 0 keeps its case.
+; REMARK: replaced 'powf' (lowering guarded-inline-fmul, run-time exponent, multiplied in float, max abs error 0.0197; guarded by 0 <= s < 65536; the original call otherwise)
 ; CHECK-LABEL: @runtime(
 ; CHECK:       %[[FS:.*]] = freeze float %s
-; CHECK-NEXT:  %fastpow.in.domain = fcmp oge float %[[FS]], 0.000000e+00
+; CHECK-NEXT:  %[[LO:.*]] = fcmp oge float %[[FS]], 0.000000e+00
+; CHECK-NEXT:  %[[HI:.*]] = fcmp olt float %[[FS]], 6.553600e+04
+; CHECK-NEXT:  %fastpow.in.domain = and i1 %[[LO]], %[[HI]]
 ; CHECK:       fastpow.fast:
 ; CHECK-NOT:   lshr i32 %{{.*}}, 23
 ; CHECK:       fmul float %{{.*}}, %s
@@ -38,10 +42,11 @@ define float @runtime(float %x, float %s) {
   ret float %r
 }
 
-; powi: n >= 0, converted with sitofp and splatted for a vector base.
+; powi: n in [0, 65536) (one unsigned compare), converted with sitofp and
+; splatted for a vector base.
 ; CHECK-LABEL: @powi_vector(
 ; CHECK:       %[[FN:.*]] = freeze i32 %n
-; CHECK-NEXT:  %fastpow.in.domain = icmp sge i32 %[[FN]], 0
+; CHECK-NEXT:  %fastpow.in.domain = icmp ult i32 %[[FN]], 65536
 ; CHECK:       %fastpow.s = sitofp i32 %n to float
 ; CHECK:       insertelement <4 x float> poison, float %fastpow.s, i64 0
 ; CHECK:       fmul <4 x float>
@@ -52,9 +57,10 @@ define <4 x float> @powi_vector(<4 x float> %x, i32 %n) {
   ret <4 x float> %r
 }
 
-; An infinite exponent is exact on this path: 0 below 1, 1 at 1.
+; 65536 and beyond (infinity included) are left to libm, or the total form.
+; REMARK: left 'llvm.pow.f32' alone: the exponent is outside (0, 65536); policy=total takes it
 ; CHECK-LABEL: @infinite(
-; CHECK:       fmul float %{{.*}}, 0x7FF0000000000000
+; CHECK:       call float @llvm.pow.f32(float %c, float 0x7FF0000000000000)
 define float @infinite(float %x) {
   %lo = call float @llvm.maxnum.f32(float %x, float 0.0)
   %c = call float @llvm.minnum.f32(float %lo, float 1.0)
@@ -62,7 +68,7 @@ define float @infinite(float %x) {
   ret float %r
 }
 
-; REMARK: left 'llvm.pow.f32' alone: the exponent is not positive; policy=total takes it
+; REMARK: left 'llvm.pow.f32' alone: the exponent is outside (0, 65536); policy=total takes it
 ; CHECK-LABEL: @negative(
 ; CHECK:       call float @llvm.pow.f32(float %c, float -2.500000e+00)
 define float @negative(float %x) {

@@ -78,13 +78,15 @@ define float @nan_only_nnan(float %x) {
   ret float %r
 }
 
-; A run-time exponent (a material's shininess): the fmul core takes every
-; s >= 0 as it is; the base is proven, so it is not checked.
-; REMARK: replaced 'powf' (lowering guarded-inline-fmul, run-time exponent, multiplied in float, max abs error 0.0197; guarded by s >= 0; the original call otherwise)
+; A run-time exponent (a material's shininess): the fmul core takes it as it
+; is, behind 0 <= s < 65536; the base is proven, so it is not checked.
+; REMARK: replaced 'powf' (lowering guarded-inline-fmul, run-time exponent, multiplied in float, max abs error 0.0197; guarded by 0 <= s < 65536; the original call otherwise)
 ; CHECK-LABEL: @runtime_exponent(
 ; CHECK-NOT:   fcmp {{.*}} %c
 ; CHECK:       %[[FS:.*]] = freeze float %s
-; CHECK-NEXT:  %fastpow.in.domain = fcmp oge float %[[FS]], 0.000000e+00
+; CHECK-NEXT:  %[[SLO:.*]] = fcmp oge float %[[FS]], 0.000000e+00
+; CHECK-NEXT:  %[[SHI:.*]] = fcmp olt float %[[FS]], 6.553600e+04
+; CHECK-NEXT:  %fastpow.in.domain = and i1 %[[SLO]], %[[SHI]]
 ; CHECK-NEXT:  br i1 %fastpow.in.domain
 ; CHECK:       fastpow.fast:
 ; CHECK:       %fastpow.product = fmul float %{{.*}}, %s
