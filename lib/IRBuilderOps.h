@@ -95,6 +95,16 @@ public:
     return B.CreateSelect(B.CreateFCmpOGT(A, Limit), A, Limit);
   }
   Word realToBits(Real A) { return B.CreateBitCast(A, WordTy); }
+  Real fsubFrom(float C, Real A) { return B.CreateFSub(litReal(C), A); }
+  Real faddConst(Real A, float C) { return B.CreateFAdd(A, litReal(C)); }
+  Real fmulConst(Real A, float C) { return B.CreateFMul(A, litReal(C)); }
+  Bool realAbsBelow(Real A, float C) {
+    // Two ordered compares, as the reference spells it (false for NaN).
+    llvm::Value *Below = B.CreateFCmpOLT(A, litReal(C));
+    llvm::Value *Above = B.CreateFCmpOGT(A, litReal(-C));
+    return B.CreateAnd(Below, Above);
+  }
+  Real selectReal(Bool C, Real T, Real F) { return B.CreateSelect(C, T, F); }
   Word truncToWord(Real A) { return B.CreateFPToSI(A, WordTy); }
   Bool realIsZero(Real A) {
     return B.CreateFCmpOEQ(A, llvm::ConstantFP::get(A->getType(), 0.0));

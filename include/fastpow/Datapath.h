@@ -15,7 +15,8 @@
 // uses a float type Real: toReal (signed int to float, rounded to nearest),
 // fmul, minReal(a, c) (a < c ? a : c, so c for a NaN a), truncToWord (float
 // to signed int, toward zero; only ever given values in [0, 2^31)),
-// maxReal(a, c) (a > c ? a : c), realToBits, realIsZero, bitsAreZero (the float the bits encode is +-0), bitsToReal,
+// maxReal(a, c) (a > c ? a : c), realToBits, fsubFrom(c, a), faddConst,
+// fmulConst, realAbsBelow(a, c) (|a| < c), selectReal, realIsZero, bitsAreZero (the float the bits encode is +-0), bitsToReal,
 // and litReal.
 // Arithmetic wraps
 // modulo 2^32 (2^64 for Wide), shift amounts are always below the width.
@@ -242,10 +243,10 @@ typename Ops::Word fastpowBits(Ops &O, typename Ops::Word X,
 /// and scaled back by one multiply, so that subnormal results round as the
 /// hardware rounds them (and flush where it flushes).
 template <class Ops>
-typename Ops::Word powOfNegLogSigned(Ops &O, typename Ops::Word NegLog,
+typename Ops::Word powOfNegLogSigned(Ops &O, typename Ops::Real NegLog,
                                      typename Ops::Real S) {
   const uint32_t Bias = 129u << 23; // T + Bias is never negative.
-  auto Product = O.name(O.fmul(O.toReal(NegLog), S), "fastpow.product");
+  auto Product = O.name(O.fmul(NegLog, S), "fastpow.product");
   auto Below = O.minReal(Product, float(190u << 23));
   auto Clamped = O.maxReal(Below, -float(129u << 23));
   auto T = O.name(O.truncToWord(Clamped), "fastpow.t");
@@ -377,7 +378,15 @@ typename Ops::Word fastpowTotalBits(Ops &O, typename Ops::Word X,
   auto SInf = O.eq(SMag, O.lit(InfBits));
 
   // x^s = 2^-(s * -log2|x|), the log negative above 1: no reciprocal.
-  auto NegLog = negLogOfFloat(O, Mag, F);
+  // Within 2^-7 of 1 the segments' log is off by its last ulp, which an
+  // unbounded |s| would multiply: there it is (d + d^2/2 + d^3/3) / ln 2
+  // with d = 1 - |x| (exact), good to float rounding for every s.
+  auto SegmentLog = O.toReal(negLogOfFloat(O, Mag, F));
+  auto D = O.fsubFrom(1.0f, O.bitsToReal(Mag));
+  auto Series = O.fmul(D, O.faddConst(O.fmul(D, O.faddConst(O.fmulConst(D, 1.0f / 3), 0.5f)), 1.0f));
+  auto SeriesLog = O.fmulConst(Series, float(0x1p23 / 0.69314718055994531));
+  auto NearOne = O.realAbsBelow(D, 0x1p-7f);
+  auto NegLog = O.selectReal(NearOne, SeriesLog, SegmentLog);
   auto R = powOfNegLogSigned(O, NegLog, O.bitsToReal(SBits));
   // |x| = 0 and |x| = inf: 0 or inf by the sign of s (s = 0 comes last).
   auto XBig = O.ult(O.lit(k::OneBits), Mag); // |x| > 1, inf, NaN.

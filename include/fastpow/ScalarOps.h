@@ -59,6 +59,11 @@ struct ScalarOps {
   static Real fmul(Real A, Real B) { return A * B; }
   static Real minReal(Real A, float C) { return A < C ? A : C; }
   static Real maxReal(Real A, float C) { return A > C ? A : C; }
+  static Real fsubFrom(float C, Real A) { return C - A; }
+  static Real faddConst(Real A, float C) { return A + C; }
+  static Real fmulConst(Real A, float C) { return A * C; }
+  static Bool realAbsBelow(Real A, float C) { return A < C && A > -C; }
+  static Real selectReal(Bool C, Real T, Real F) { return C ? T : F; }
   static Word realToBits(Real A) { return bitsOf(A); }
   static Word truncToWord(Real A) { return Word(int32_t(A)); }
   static Bool realIsZero(Real A) { return A == 0.0f; }

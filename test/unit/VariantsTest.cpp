@@ -148,6 +148,22 @@ TEST(Total, WholeRangeOfResults) {
   EXPECT_NEAR(fastpowf_total(1e38f, 0.25f), std::pow(1e38, 0.25), 1e9 * 0.05);
   EXPECT_EQ(fastpowf_total(4.0f, 65.0f), INFINITY);
   EXPECT_EQ(bitsOf(fastpowf_total(0.5f, 151.0f)), 0u);
+  // Next to 1 the log is a series, good for any s: no saturation either.
+  EXPECT_EQ(fastpowf_total(1.0f - 0x1p-24f, FLT_MAX), 0.0f);
+  EXPECT_EQ(fastpowf_total(1.0f + 0x1p-23f, -FLT_MAX), 0.0f);
+}
+
+// The bound on [0, 1] holds for every s, 65536 and far beyond included,
+// where the last ulp of the segments' log next to 1 would not.
+TEST(Total, BoundInTheUnitIntervalForEveryExponent) {
+  double Worst = 0;
+  for (float S : {65536.0f, 1e5f, 1e6f, 5.6e6f, 1e7f, 1e8f, 1e9f, 1e12f})
+    for (uint32_t B = k::OneBits - 200000; B < k::OneBits; B += 7) {
+      float X = floatOf(B);
+      Worst = std::max(Worst, std::fabs(double(fastpowf_total(X, S)) -
+                                        std::pow(double(X), double(S))));
+    }
+  EXPECT_LE(Worst, fastpow_max_abs_error());
 }
 
 // The relative bound outside [0, 1]: with d the largest error of the
