@@ -172,7 +172,7 @@ PreservedAnalyses FastpowWidenColdPass::run(Module &M, ModuleAnalysisManager &) 
     Function *Wrapper = createWrapper(*Cold);
     std::string Mappings = declareMaskedVariants(*Wrapper);
     SmallVector<Value *, 3> Args(Cold->args());
-    CallInst *Call = CallInst::Create(Wrapper, Args, "", Cold);
+    CallInst *Call = CallInst::Create(Wrapper, Args, "", Cold->getIterator());
     Call->setDebugLoc(Cold->getDebugLoc());
     Call->addFnAttr(Attribute::get(M.getContext(), "vector-function-abi-variant",
                                    Mappings));

@@ -7,6 +7,7 @@
 
 #include "Lowering.h"
 #include "ColdCalls.h"
+#include "Compat.h"
 #include "IRBuilderOps.h"
 
 #include "fastpow/Chain.h"
@@ -236,7 +237,7 @@ void lowerPow(const PowCall &P, const Plan &Pl, bool InLoop) {
       CI->getContext(), InstSimplifyFolder(CI->getDataLayout()),
       IRBuilderCallbackInserter([&](Instruction *I) { Emitted.push_back(I); }));
   B.SetInsertPoint(CI); // Every emitted instruction takes the call's location.
-  auto DeleteUnused = make_scope_exit([&] {
+  auto DeleteUnused = compat::scopeExit([&] {
     for (Instruction *I : reverse(Emitted)) {
       if (isInstructionTriviallyDead(I))
         I->eraseFromParent();
