@@ -58,16 +58,15 @@ StringRef loweringName(const Plan &Pl) {
 }
 
 std::string exponentText(const Plan &Pl) {
-  bool Fmul = (Pl.How == Strategy::Datapath || Pl.How == Strategy::Total) &&
-              Pl.Mul == Multiplier::Fmul;
+  bool Wide = Pl.Mul == Multiplier::Wide;
   if (!Pl.ExponentIsConstant)
-    return Fmul ? "run-time exponent, multiplied in float"
-           : Pl.C == &WideCore ? "run-time exponent converted to 16.16"
-                               : "run-time exponent converted to 8.16";
+    return Pl.Mul == Multiplier::Fmul ? "run-time exponent, multiplied in float"
+           : Wide                     ? "run-time exponent converted to 16.16"
+                                      : "run-time exponent converted to 8.16";
   std::string Text = "exponent " + str(format("%g", Pl.Exponent));
-  if (Pl.How == Strategy::Datapath && !Fmul)
-    Text += " = " + str(format_hex(Pl.Fixed, Pl.C == &WideCore ? 10 : 8)) +
-            (Pl.C == &WideCore ? " in 16.16" : " in 8.16");
+  if (Pl.How == Strategy::Datapath && Pl.Mul != Multiplier::Fmul)
+    Text += " = " + str(format_hex(Pl.Fixed, Wide ? 10 : 8)) +
+            (Wide ? " in 16.16" : " in 8.16");
   return Text;
 }
 

@@ -105,7 +105,7 @@ Value *emitDatapath(IRBuilderBase &B, const PowCall &P, const Plan &Pl) {
                                    : runtimeFixed(B, O, P.exponent(), WordTy);
   if (!Pl.IsDouble) {
     Value *Bits = B.CreateBitCast(X, WordTy, "fastpow.x");
-    Value *R = fastpowBits(O, Bits, S, Pl.Facts, *Pl.C);
+    Value *R = fastpowBits(O, Bits, S, Pl.Facts, Pl.core());
     return B.CreateBitCast(R, X->getType(), "fastpow");
   }
   auto [Hi, Lo] = splitDouble(B, X, WordTy, "fastpow.x");

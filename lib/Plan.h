@@ -41,7 +41,6 @@ struct Plan {
   uint32_t Fixed = 0;   // Its register value, when constant.
   unsigned ChainN = 0;  // Strategy::Chain.
   Multiplier Mul = Multiplier::Fmul;
-  const Core *C = &PaperCore; // The fixed-point core, unless Mul is Fmul.
 
   // Run-time checks the facts did not settle (Strategy::Datapath); any of
   // them failing takes the original call on a cold path.
@@ -55,6 +54,9 @@ struct Plan {
   // The cost model (Strategy::Datapath and Total): reciprocal throughput of
   // the emitted code per call, and of the library call it replaces.
   double FastCost = 0, CallCost = 0;
+
+  /// The fixed-point core (Mul is Paper or Wide).
+  const Core &core() const { return Mul == Multiplier::Wide ? WideCore : PaperCore; }
 
   bool guarded() const { return GuardLow || GuardHigh || GuardNaN || GuardExponent; }
 };

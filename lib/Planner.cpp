@@ -118,6 +118,9 @@ Decision planPow(const PowCall &P, const TargetLibraryInfo &TLI,
 
   Plan Pl;
   Pl.IsDouble = Elt->isDoubleTy();
+  auto costedPlan = [&](const Plan &Candidate) {
+    return costed(P, Candidate, TTI, InLoop, Opts.UseCostModel);
+  };
   FastMathFlags FMF = cast<FPMathOperator>(P.Call)->getFastMathFlags();
 
   // Exponents that need no approximation at all.
@@ -163,7 +166,7 @@ Decision planPow(const PowCall &P, const TargetLibraryInfo &TLI,
     double Limit = Pl.IsDouble ? PaperCore.ExponentLimit : WideCore.ExponentLimit;
     if (!(*S > 0 && *S < Limit)) {
       if (TotalAllowed)
-        return costed(P, planTotal(Pl, Base), TTI, InLoop, Opts.UseCostModel);
+        return costedPlan(planTotal(Pl, Base));
       return Decision::leave(
           "ExponentOutOfRange",
           std::string("the exponent is outside (0, ") +
@@ -173,8 +176,7 @@ Decision planPow(const PowCall &P, const TargetLibraryInfo &TLI,
     if (!Fmul) {
       bool Wide = *S >= PaperCore.ExponentLimit;
       Pl.Mul = Wide ? Multiplier::Wide : Multiplier::Paper;
-      Pl.C = Wide ? &WideCore : &PaperCore;
-      Pl.Fixed = exponentToFixed(APFloat(*S), Pl.C->FixedMax);
+      Pl.Fixed = exponentToFixed(APFloat(*S), Pl.core().FixedMax);
     }
   } else {
     if (Opts.Policy == MissingFactPolicy::Leave)
@@ -182,7 +184,7 @@ Decision planPow(const PowCall &P, const TargetLibraryInfo &TLI,
                              "the exponent is not a compile-time constant "
                              "(policy=leave)");
     if (TotalAllowed)
-      return costed(P, planTotal(Pl, Base), TTI, InLoop, Opts.UseCostModel);
+      return costedPlan(planTotal(Pl, Base));
     Pl.GuardExponent = true;
   }
 
@@ -191,7 +193,7 @@ Decision planPow(const PowCall &P, const TargetLibraryInfo &TLI,
     if (Opts.Policy == MissingFactPolicy::Leave)
       return Decision::leave("BaseNotInUnitInterval", baseGaps(Base));
     if (TotalAllowed)
-      return costed(P, planTotal(Pl, Base), TTI, InLoop, Opts.UseCostModel);
+      return costedPlan(planTotal(Pl, Base));
     // The lower check tests the sign bit (so -0 and, under DAZ, negative
     // subnormals take the call too); the upper one is an ordered compare,
     // which also rejects NaN.
@@ -214,7 +216,7 @@ Decision planPow(const PowCall &P, const TargetLibraryInfo &TLI,
   F.BaseMayBeZero = Base.mayBeZero();
   F.BaseMayBeOne = Base.mayBeOne();
   F.ExponentMayBeZero = !S; // A positive constant is never 0 in the register.
-  return costed(P, Pl, TTI, InLoop, Opts.UseCostModel);
+  return costedPlan(Pl);
 }
 
 } // namespace fastpow
