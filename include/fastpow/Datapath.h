@@ -389,13 +389,13 @@ typename Ops::Word fastpowTotalBits(Ops &O, typename Ops::Word X,
   auto NegLog = O.selectReal(NearOne, SeriesLog, SegmentLog);
   auto R = powOfNegLogSigned(O, NegLog, O.bitsToReal(SBits));
   // |x| = 0 and |x| = inf: 0 or inf by the sign of s (s = 0 comes last).
-  auto XBig = O.ult(O.lit(k::OneBits), Mag); // |x| > 1, inf, NaN.
-  auto Invert = SNeg;
+  auto Invert = SNeg; // Which side of 1 x^(+-inf) goes to (below).
   if (F.BaseMayBeZero) {
     auto XZero = O.eq(Mag, O.lit(0));
     R = O.select(XZero, O.select(SNeg, O.lit(InfBits), O.lit(0)), R);
   }
   if (F.BaseMayBeAboveOne) {
+    auto XBig = O.ult(O.lit(k::OneBits), Mag); // |x| > 1, inf, NaN.
     Invert = O.xorB(XBig, SNeg);
     auto XInf = O.eq(Mag, O.lit(InfBits));
     R = O.select(XInf, O.select(SNeg, O.lit(0), O.lit(InfBits)), R);
