@@ -21,6 +21,8 @@
 #include "llvm/IR/InstIterator.h"
 #include "llvm/Support/Format.h"
 
+#include <cmath>
+
 #include <string>
 
 using namespace llvm;
@@ -37,7 +39,7 @@ template <typename Formatted> std::string str(const Formatted &F) {
   return std::string(S);
 }
 
-StringRef loweringName(const Plan &Pl) {
+std::string loweringName(const Plan &Pl) {
   switch (Pl.How) {
   case Strategy::FoldToOne:
     return "constant-one";
@@ -50,28 +52,28 @@ StringRef loweringName(const Plan &Pl) {
   }
   if (Pl.IsDouble)
     return Pl.guarded() ? "guarded-inline-integer-double" : "inline-integer-double";
-  if (Pl.Mul == Multiplier::Fmul)
-    return Pl.guarded() ? "guarded-inline-fmul" : "inline-fmul";
-  if (Pl.Mul == Multiplier::Wide)
-    return Pl.guarded() ? "guarded-inline-integer-wide" : "inline-integer-wide";
-  return Pl.guarded() ? "guarded-inline-integer" : "inline-integer";
+  StringRef Name = Pl.Wide                       ? "integer-wide"
+                   : Pl.Rung == RungId::Paper ? "integer"
+                                              : Pl.row().Name;
+  return (Pl.guarded() ? "guarded-inline-" : "inline-") + Name.str();
 }
 
 std::string exponentText(const Plan &Pl) {
-  bool Wide = Pl.Mul == Multiplier::Wide;
+  bool Wide = Pl.Wide;
+  bool Fixed = Pl.How == Strategy::Datapath && Pl.fixedPoint();
   if (!Pl.ExponentIsConstant)
-    return Pl.Mul == Multiplier::Fmul ? "run-time exponent, multiplied in float"
-           : Wide                     ? "run-time exponent converted to 16.16"
-                                      : "run-time exponent converted to 8.16";
+    return !Fixed ? "run-time exponent, multiplied in float"
+           : Wide ? "run-time exponent converted to 16.16"
+                  : "run-time exponent converted to 8.16";
   std::string Text = "exponent " + str(format("%g", Pl.Exponent));
-  if (Pl.How == Strategy::Datapath && Pl.Mul != Multiplier::Fmul)
+  if (Fixed)
     Text += " = " + str(format_hex(Pl.Fixed, Wide ? 10 : 8)) +
             (Wide ? " in 16.16" : " in 8.16");
   return Text;
 }
 
 std::string guardText(const Plan &Pl) {
-  SmallVector<StringRef, 4> Checks;
+  SmallVector<std::string, 4> Checks;
   if (Pl.GuardLow)
     Checks.push_back("x >= 0");
   if (Pl.GuardHigh)
@@ -79,7 +81,9 @@ std::string guardText(const Plan &Pl) {
   if (Pl.GuardNaN)
     Checks.push_back("x not NaN");
   if (Pl.GuardExponent)
-    Checks.push_back(Pl.Mul == Multiplier::Fmul ? "0 <= s < 65536" : "0 <= s < 256");
+    Checks.push_back(Pl.fixedPoint()                      ? "0 <= s < 256"
+                     : std::isinf(Pl.row().RuntimeLimit) ? "s >= 0"
+                     : "0 <= s < " + str(format("%g", Pl.row().RuntimeLimit)));
   return "guarded by " + join(Checks, ", ") + "; the original call otherwise";
 }
 
@@ -102,7 +106,7 @@ SmallVector<StringRef, 8> leftOut(const Plan &Pl) {
     return Pieces;
   if (!Pl.guarded())
     Pieces.push_back("range guard");
-  if (Pl.ExponentIsConstant && Pl.Mul != Multiplier::Fmul)
+  if (Pl.ExponentIsConstant && Pl.fixedPoint())
     Pieces.push_back("exponent conversion");
   if (!F.BaseMayBeSubnormal)
     Pieces.push_back("subnormal renormalization");
@@ -122,9 +126,14 @@ void reportTransformed(OptimizationRemarkEmitter &ORE, const PowCall &P,
     R << "replaced '" << ore::NV("Callee", P.Name) << "' (lowering "
       << ore::NV("Lowering", loweringName(Pl)) << ", "
       << ore::NV("ExponentKind", exponentText(Pl));
-    if (Pl.How == Strategy::Datapath || Pl.How == Strategy::Total)
+    if (Pl.How == Strategy::Datapath || Pl.How == Strategy::Total) {
+      const Rung &Row = Pl.row();
       R << ", max abs error "
-        << ore::NV("MaxAbsError", str(format("%.4f", k::MaxAbsError)));
+        << ore::NV("MaxAbsError", str(format("%.3g", Row.MaxAbsError)));
+      if (!std::isinf(Row.MaxRelError))
+        R << ", max rel error "
+          << ore::NV("MaxRelError", str(format("%.3g", Row.MaxRelError)));
+    }
     if (Pl.guarded())
       R << "; " << ore::NV("Guard", guardText(Pl));
     SmallVector<StringRef, 8> Omitted = leftOut(Pl);

@@ -96,6 +96,7 @@ public:
   }
   Word realToBits(Real A) { return B.CreateBitCast(A, WordTy); }
   Real fsubFrom(float C, Real A) { return B.CreateFSub(litReal(C), A); }
+  Real fsub(Real A, Real C) { return B.CreateFSub(A, C); }
   Real faddConst(Real A, float C) { return B.CreateFAdd(A, litReal(C)); }
   Real fmulConst(Real A, float C) { return B.CreateFMul(A, litReal(C)); }
   Bool realAbsBelow(Real A, float C) {

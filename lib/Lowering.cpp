@@ -22,6 +22,8 @@
 #include "llvm/Transforms/Utils/BasicBlockUtils.h"
 #include "llvm/Transforms/Utils/Local.h"
 
+#include <cmath>
+
 using namespace llvm;
 
 namespace fastpow {
@@ -95,10 +97,12 @@ Value *emitDatapath(IRBuilderBase &B, const PowCall &P, const Plan &Pl) {
   Value *X = P.base();
   Type *WordTy = withShapeOf(B.getInt32Ty(), X->getType());
   IRBuilderOps O(B, WordTy);
-  if (Pl.Mul == Multiplier::Fmul) {
+  if (!Pl.fixedPoint()) { // A float multiply: fmul and the polynomials.
     Value *Bits = B.CreateBitCast(X, WordTy, "fastpow.x");
     Value *S = floatExponent(B, P, Pl, X->getType());
-    Value *R = fastpowFmulBits(O, Bits, S, Pl.Facts);
+    const PolyRung *Poly = Pl.row().Poly;
+    Value *R = Poly ? fastpowPolyBits(O, Bits, S, *Poly, Pl.Facts)
+                    : fastpowFmulBits(O, Bits, S, Pl.Facts);
     return B.CreateBitCast(R, X->getType(), "fastpow");
   }
   Value *S = Pl.ExponentIsConstant ? O.lit(Pl.Fixed)
@@ -166,23 +170,23 @@ Value *emitGuardCondition(IRBuilderBase &B, const PowCall &P, const Plan &Pl) {
   if (Pl.GuardNaN)
     Checks.push_back(B.CreateFCmpORD(X, X));
   if (Pl.GuardExponent) {
+    // 0 <= s < the rung's limit (8.16 holds below 256; the polynomials take
+    // any s, so only the sign is checked).
+    double Limit = Pl.fixedPoint() ? PaperCore.ExponentLimit : Pl.row().RuntimeLimit;
     Value *S = B.CreateFreeze(P.exponent());
-    if (S->getType()->isIntOrIntVectorTy() && Pl.Mul == Multiplier::Fmul) {
-      // Signed n in [0, 65536); narrow types are widened first.
+    if (S->getType()->isIntOrIntVectorTy()) {
+      // Signed n, narrow types widened first so the limit fits.
       if (S->getType()->getScalarSizeInBits() < 32)
         S = B.CreateSExt(S, withShapeOf(B.getInt32Ty(), S->getType()));
-      Checks.push_back(B.CreateICmpULT(S, ConstantInt::get(S->getType(), 65536)));
-    } else if (S->getType()->isIntOrIntVectorTy()) {
-      // Signed n in [0, 256); narrow types are widened first so 256 fits.
-      if (S->getType()->getScalarSizeInBits() < 32)
-        S = B.CreateSExt(S, withShapeOf(B.getInt32Ty(), S->getType()));
-      Checks.push_back(B.CreateICmpULT(S, ConstantInt::get(S->getType(), 256)));
+      if (std::isinf(Limit))
+        Checks.push_back(B.CreateICmpSGE(S, Constant::getNullValue(S->getType())));
+      else
+        Checks.push_back(B.CreateICmpULT(S, ConstantInt::get(S->getType(), uint64_t(Limit))));
     } else {
       // Ordered: a NaN exponent takes the call.
-      double Limit = Pl.Mul == Multiplier::Fmul ? WideCore.ExponentLimit
-                                                : PaperCore.ExponentLimit;
       Checks.push_back(B.CreateFCmpOGE(S, ConstantFP::get(S->getType(), 0.0)));
-      Checks.push_back(B.CreateFCmpOLT(S, ConstantFP::get(S->getType(), Limit)));
+      if (!std::isinf(Limit))
+        Checks.push_back(B.CreateFCmpOLT(S, ConstantFP::get(S->getType(), Limit)));
     }
   }
   // Lane checks are and-ed as vectors and reduced once; a scalar check (a

@@ -23,12 +23,28 @@ StringRef policyName(MissingFactPolicy P) {
   return "guard";
 }
 
+std::string rungNames() {
+  std::string Names;
+  for (const Rung &R : Rungs)
+    Names += (Names.empty() ? "" : "|") + std::string(R.Name);
+  return Names;
+}
+
+bool parseBudget(StringRef Text, double &Budget) {
+  double D;
+  if (Text.getAsDouble(D) || !(D > 0 && D <= 1))
+    return false;
+  Budget = D;
+  return true;
+}
+
 static Error invalid(StringRef Param, StringRef Why) {
   return make_error<StringError>(
       formatv("invalid fastpow pass parameter '{0}': {1} (expected "
-              "policy=guard|total|leave, variant=fmul|paper, double, no-double, max-chain=N, "
+              "policy=guard|total|leave, variant={2}, max-abs-error=E, "
+              "max-rel-error=E, double, no-double, max-chain=N, "
               "opt-in-only, no-missed-remarks, no-cost-model)",
-              Param, Why)
+              Param, Why, rungNames())
           .str(),
       inconvertibleErrorCode());
 }
@@ -48,13 +64,16 @@ Expected<FastpowOptions> parseFastpowOptions(StringRef Params) {
         return invalid(Param, "unknown policy");
       Opts.Policy = *Policy;
     } else if (Param.consume_front("variant=")) {
-      auto Core = StringSwitch<std::optional<CoreChoice>>(Param)
-                      .Case("fmul", CoreChoice::Fmul)
-                      .Case("paper", CoreChoice::Paper)
-                      .Default(std::nullopt);
-      if (!Core)
+      const Rung *R = findRung(Param.str().c_str());
+      if (!R)
         return invalid(Param, "unknown variant");
-      Opts.Core = *Core;
+      Opts.Rung = R->Id;
+    } else if (Param.consume_front("max-abs-error=")) {
+      if (!parseBudget(Param, Opts.MaxAbsError))
+        return invalid(Param, "not an error bound in (0, 1]");
+    } else if (Param.consume_front("max-rel-error=")) {
+      if (!parseBudget(Param, Opts.MaxRelError))
+        return invalid(Param, "not an error bound in (0, 1]");
     } else if (Param.consume_front("max-chain=")) {
       unsigned N;
       if (Param.getAsInteger(10, N) || N > 64)

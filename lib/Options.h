@@ -4,9 +4,13 @@
 #define FASTPOW_OPTIONS_H
 
 #include "fastpow/Chain.h"
+#include "fastpow/Rungs.h"
 
 #include "llvm/ADT/StringRef.h"
 #include "llvm/Support/Error.h"
+
+#include <optional>
+#include <string>
 
 namespace fastpow {
 
@@ -18,16 +22,16 @@ enum class MissingFactPolicy {
   Leave, // Leave the call alone, with a missed remark.
 };
 
-/// The fixed-point multiply of the paper, or the float one (Datapath.h).
-enum class CoreChoice {
-  Fmul,  // 8.23 log times s in float; s < 65536.
-  Paper, // Bit-exact paper datapath (8.16), the wide core above 256.
-};
-
 struct FastpowOptions {
   MissingFactPolicy Policy = MissingFactPolicy::Guard;
-  /// The multiplier of float calls (double calls always use the paper's).
-  CoreChoice Core = CoreChoice::Fmul;
+  /// The rung of the accuracy ladder (fastpow/Rungs.h) for float calls, when
+  /// the user named one (double calls always use the paper's datapath).
+  std::optional<RungId> Rung;
+  /// Error budgets: 0 when none is given. With one, the planner takes the
+  /// cheapest rung whose bound meets it, and every call is in scope;
+  /// without, constant exponents below 1 (gamma, tone mapping) are left.
+  double MaxAbsError = 0;
+  double MaxRelError = 0;
   /// Compute double pow in single precision even without afn on the call.
   bool AllowDouble = false;
   /// Longest multiply chain that replaces an integer exponent.
@@ -37,18 +41,26 @@ struct FastpowOptions {
   bool OptInOnly = false;
   /// Leave a call where the replacement would cost more than the call.
   bool UseCostModel = true;
+  bool hasBudget() const { return MaxAbsError > 0 || MaxRelError > 0; }
   /// Emit missed remarks (off for the early run in clang's pipeline, where
   /// the late run reports what is still left).
   bool ReportMissed = true;
 };
 
 /// Parses the parameters of -passes='fastpow<...>':
-///   policy=guard|total|leave; variant=fmul|paper; double / no-double;
+///   policy=guard|total|leave; variant=RUNG; max-abs-error=E;
+///   max-rel-error=E; double / no-double;
 ///   max-chain=N; opt-in-only; no-missed-remarks; no-cost-model. Unknown or
 ///   malformed parameters are an error.
 llvm::Expected<FastpowOptions> parseFastpowOptions(llvm::StringRef Params);
 
 llvm::StringRef policyName(MissingFactPolicy P);
+
+/// "paper|fmul|...": the rungs' names, for diagnostics and --help.
+std::string rungNames();
+
+/// An error budget in (0, 1]; false (and \p Budget unchanged) otherwise.
+bool parseBudget(llvm::StringRef Text, double &Budget);
 
 } // namespace fastpow
 

@@ -9,6 +9,7 @@
 #define FASTPOW_PLAN_H
 
 #include "fastpow/Datapath.h"
+#include "fastpow/Rungs.h"
 
 #include "llvm/ADT/SmallVector.h"
 #include "llvm/ADT/StringRef.h"
@@ -24,13 +25,6 @@ enum class Strategy {
   Total,     // The branch-free form for every x (float only).
 };
 
-/// How s * -log2(x) is formed (Strategy::Datapath, float calls).
-enum class Multiplier {
-  Fmul,  // The log in float times s in float: s < 65536 (the default).
-  Paper, // The paper's 8.16 x 8.16 integer multiply: s < 256.
-  Wide,  // 8.23 x 16.16: s in [256, 65536), under variant=paper.
-};
-
 struct Plan {
   Strategy How = Strategy::Datapath;
   bool IsDouble = false;
@@ -40,14 +34,18 @@ struct Plan {
   double Exponent = 0;  // When constant.
   uint32_t Fixed = 0;   // Its register value, when constant.
   unsigned ChainN = 0;  // Strategy::Chain.
-  Multiplier Mul = Multiplier::Fmul;
+  /// The rung of the accuracy ladder (Strategy::Datapath; double calls
+  /// always take the paper's). The paper's rung uses the wide core (8.23
+  /// log times 16.16) for a constant s in [256, 65536).
+  RungId Rung = RungId::Fmul;
+  bool Wide = false;
 
   // Run-time checks the facts did not settle (Strategy::Datapath); any of
   // them failing takes the original call on a cold path.
   bool GuardLow = false;      // x >= 0
   bool GuardHigh = false;     // x <= 1
   bool GuardNaN = false;      // x is not NaN (when both bounds are proven)
-  bool GuardExponent = false; // 0 <= s < 65536 (Fmul) or 256, run-time s
+  bool GuardExponent = false; // 0 <= s < the rung's RuntimeLimit, run-time s
 
   SiteFacts Facts;
 
@@ -55,8 +53,16 @@ struct Plan {
   // the emitted code per call, and of the library call it replaces.
   double FastCost = 0, CallCost = 0;
 
-  /// The fixed-point core (Mul is Paper or Wide).
-  const Core &core() const { return Mul == Multiplier::Wide ? WideCore : PaperCore; }
+  /// The fixed-point core (the paper's rung and double calls).
+  const Core &core() const { return Wide ? WideCore : PaperCore; }
+  bool fixedPoint() const { return IsDouble || Rung == RungId::Paper; }
+  /// The bounds the remark quotes: the rung's (double calls, the paper's).
+  /// (The total form runs on the fmul rung's segments, with its bound.)
+  const fastpow::Rung &row() const {
+    if (How == Strategy::Total)
+      return rung(RungId::Fmul);
+    return rung(IsDouble ? RungId::Paper : Rung);
+  }
 
   bool guarded() const { return GuardLow || GuardHigh || GuardNaN || GuardExponent; }
 };

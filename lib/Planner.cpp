@@ -6,6 +6,10 @@
 #include "Lowering.h"
 
 #include "llvm/ADT/StringExtras.h"
+#include "llvm/ADT/SmallString.h"
+#include "llvm/Support/Format.h"
+#include "llvm/Support/FormatVariadic.h"
+#include "llvm/Support/raw_ostream.h"
 #include "llvm/IR/Constants.h"
 #include "llvm/IR/Operator.h"
 #include "llvm/IR/PatternMatch.h"
@@ -54,7 +58,7 @@ std::string baseGaps(const FPRange &Base) {
 /// that reaches 0 may hold -0, which has the sign of a negative base.
 Plan planTotal(Plan Pl, const FPRange &Base) {
   Pl.How = Strategy::Total;
-  Pl.Mul = Multiplier::Fmul;
+  Pl.Rung = RungId::Fmul;
   double MagLo = Base.Lo >= 0 ? Base.Lo : (Base.Hi < 0 ? -Base.Hi : 0.0);
   double MagHi = std::max(-Base.Lo, Base.Hi);
   SiteFacts &F = Pl.Facts;
@@ -67,6 +71,131 @@ Plan planTotal(Plan Pl, const FPRange &Base) {
   return Pl;
 }
 
+
+std::string number(double D) {
+  SmallString<16> S;
+  raw_svector_ostream(S) << format("%g", D);
+  return std::string(S);
+}
+
+bool withinBudget(const Rung &R, const FastpowOptions &Opts) {
+  return (Opts.MaxAbsError == 0 || R.MaxAbsError <= Opts.MaxAbsError) &&
+         (Opts.MaxRelError == 0 || R.MaxRelError <= Opts.MaxRelError);
+}
+
+std::string budgetText(const FastpowOptions &Opts) {
+  std::string Text;
+  if (Opts.MaxAbsError > 0)
+    Text = "max abs error " + number(Opts.MaxAbsError);
+  if (Opts.MaxRelError > 0)
+    Text += (Text.empty() ? "max rel error " : ", max rel error ") + number(Opts.MaxRelError);
+  return Text;
+}
+
+/// The rungs a call may take: the one the user named (or fmul), or with a
+/// budget every rung whose bounds meet it. Double calls have the paper's
+/// datapath only. Empty, with \p Why, when nothing meets the budget.
+SmallVector<RungId, NumRungs> candidateRungs(const FastpowOptions &Opts,
+                                             bool IsDouble, std::string &Why) {
+  SmallVector<RungId, NumRungs> Ids;
+  if (IsDouble || Opts.Rung || !Opts.hasBudget()) {
+    const Rung &R = rung(IsDouble ? RungId::Paper : Opts.Rung.value_or(RungId::Fmul));
+    if (withinBudget(R, Opts))
+      Ids.push_back(R.Id);
+    else
+      Why = formatv("{0} rung '{1}' does not meet the budget ({2}); it guarantees "
+                    "max abs error {3}",
+                    IsDouble ? "double calls have only the paper's datapath: its"
+                             : "the",
+                    R.Name, budgetText(Opts), number(R.MaxAbsError))
+                .str();
+    return Ids;
+  }
+  for (const Rung &R : Rungs)
+    if (withinBudget(R, Opts))
+      Ids.push_back(R.Id);
+  if (Ids.empty())
+    Why = formatv("no rung meets the budget ({0}); the most accurate, '{1}', "
+                  "guarantees max abs error {2}, max rel error {3}",
+                  budgetText(Opts), Rungs[NumRungs - 1].Name,
+                  number(Rungs[NumRungs - 1].MaxAbsError),
+                  number(Rungs[NumRungs - 1].MaxRelError))
+              .str();
+  return Ids;
+}
+
+/// The datapath with rung \p R: does the exponent fit it, which guards do
+/// the facts leave open, and which pieces do they settle. Under
+/// policy=total, what a guard would check goes to the branch-free form.
+Decision planWithRung(const PowCall &P, Plan Pl, FPRange Base,
+                      std::optional<double> S, RungId R, const FastpowOptions &Opts,
+                      function_ref<Decision(const Plan &)> costedPlan) {
+  Pl.Rung = R;
+  const Rung &Row = Pl.row();
+  // The total form has the fmul rung's bound; a budget below it keeps the
+  // guarded datapath.
+  bool TotalAllowed = Opts.Policy == MissingFactPolicy::Total && !Pl.IsDouble &&
+                      !P.hasIntegerExponent() && withinBudget(rung(RungId::Fmul), Opts);
+
+  // The exponent must fit the rung: constants below its limit (256 for
+  // double), run-time exponents behind a guard. (Beyond 65536 the segment
+  // rungs' last-ulp log error next to 1 outgrows the bound: (1 - 2^-23)^5.6e6
+  // would be 0.12 off; the polynomial rungs' log is relative, so any s fits.)
+  if (S) {
+    double Limit = Pl.IsDouble ? PaperCore.ExponentLimit : Row.ExponentLimit;
+    if (!(*S > 0 && *S < Limit)) {
+      if (TotalAllowed)
+        return costedPlan(planTotal(Pl, Base));
+      return Decision::leave(
+          "ExponentOutOfRange",
+          formatv("the exponent is outside (0, {0}) of rung '{1}'{2}", number(Limit), Row.Name,
+                  Pl.IsDouble ? "" : "; policy=total takes it")
+              .str());
+    }
+    if (Pl.fixedPoint()) {
+      Pl.Wide = *S >= PaperCore.ExponentLimit;
+      Pl.Fixed = exponentToFixed(APFloat(*S), Pl.core().FixedMax);
+    }
+  } else {
+    if (Opts.Policy == MissingFactPolicy::Leave)
+      return Decision::leave("ExponentNotConstant",
+                             "the exponent is not a compile-time constant "
+                             "(policy=leave)");
+    if (TotalAllowed)
+      return costedPlan(planTotal(Pl, Base));
+    Pl.GuardExponent = true;
+  }
+
+  // The base must be in [0, 1].
+  if (!Base.inUnitInterval()) {
+    if (Opts.Policy == MissingFactPolicy::Leave)
+      return Decision::leave("BaseNotInUnitInterval", baseGaps(Base));
+    if (TotalAllowed)
+      return costedPlan(planTotal(Pl, Base));
+    // The lower check tests the sign bit (so -0 and, under DAZ, negative
+    // subnormals take the call too); the upper one is an ordered compare,
+    // which also rejects NaN.
+    Pl.GuardLow = Base.Lo < 0.0;
+    Pl.GuardHigh = Base.Hi > 1.0;
+    Pl.GuardNaN = Base.MayBeNaN && !Pl.GuardHigh;
+    // Past the guard the base is in [0, 1] and not NaN.
+    Base.Lo = std::max(Base.Lo, 0.0);
+    Base.Hi = std::min(Base.Hi, 1.0);
+    Base.MayBeNaN = false;
+  }
+
+  // With s >= 1 a subnormal base has s * -log2(x) >= 126 even without the
+  // renormalization (-log2 of the raw bits is at least 126): the datapath
+  // underflows to +0 for it as the full one does. (Zero would too, but its
+  // case stays: it is what keeps -0 safe, see saturate.)
+  bool AtLeastOne = S && (Pl.fixedPoint() ? Pl.Fixed >= (1u << 16) : float(*S) >= 1.0f);
+  SiteFacts &F = Pl.Facts;
+  F.BaseMayBeSubnormal = Base.mayBeSubnormal() && !AtLeastOne;
+  F.BaseMayBeZero = Base.mayBeZero();
+  F.BaseMayBeOne = Base.mayBeOne();
+  F.ExponentMayBeZero = !S; // A positive constant is never 0 in the register.
+  return costedPlan(Pl);
+}
 } // namespace
 
 double libmPowCost(const Type *Elt) { return Elt->isDoubleTy() ? 70 : 56; }
@@ -143,6 +272,18 @@ Decision planPow(const PowCall &P, const TargetLibraryInfo &TLI,
     }
   }
 
+  // Without a budget the scope is specular: an exponent below 1 is gamma or
+  // tone mapping, where a 2% error shows in every pixel.
+  if (S && *S > 0 && *S < 1 && !Opts.hasBudget())
+    return Decision::leave(
+        "NotSpecular",
+        formatv("the exponent {0} is below 1 (gamma or tone mapping, not a "
+                "specular exponent); give an error budget "
+                "(-fast-specular-max-abs-error=E, fastpow<max-abs-error=E>) to "
+                "transform it",
+                number(*S))
+            .str());
+
   // Past this point double calls would be computed in single precision.
   if (Pl.IsDouble && !Opts.AllowDouble && !FMF.approxFunc())
     return Decision::leave(
@@ -153,70 +294,24 @@ Decision planPow(const PowCall &P, const TargetLibraryInfo &TLI,
   FPRange Base = computeFPRange(P.base(), SQ.getWithInstruction(P.Call));
   if (FMF.noNaNs()) // A NaN argument would make the call poison.
     Base.MayBeNaN = false;
-  bool TotalAllowed = Opts.Policy == MissingFactPolicy::Total && !Pl.IsDouble &&
-                      !P.hasIntegerExponent();
 
-  // The exponent must fit the multiplier: constants below 65536 (256 for
-  // double); run-time exponents behind a guard, below 65536 for the fmul
-  // core and 256 for the paper's. (Beyond 65536 the log's last-ulp error
-  // next to 1 outgrows the bound: (1 - 2^-23)^(5.6e6) would be 0.12 off.)
-  bool Fmul = !Pl.IsDouble && Opts.Core == CoreChoice::Fmul;
-  Pl.Mul = Fmul ? Multiplier::Fmul : Multiplier::Paper;
-  if (S) {
-    double Limit = Pl.IsDouble ? PaperCore.ExponentLimit : WideCore.ExponentLimit;
-    if (!(*S > 0 && *S < Limit)) {
-      if (TotalAllowed)
-        return costedPlan(planTotal(Pl, Base));
-      return Decision::leave(
-          "ExponentOutOfRange",
-          std::string("the exponent is outside (0, ") +
-              (Pl.IsDouble ? "256" : "65536") + ")" +
-              (Pl.IsDouble ? "" : "; policy=total takes it"));
+  // The rungs the options allow, each planned and costed; the cheapest wins
+  // (without a budget there is one: the named rung, or fmul).
+  std::string NoRungWhy;
+  SmallVector<RungId, NumRungs> Candidates = candidateRungs(Opts, Pl.IsDouble, NoRungWhy);
+  if (Candidates.empty())
+    return Decision::leave("NoRungWithinBudget", NoRungWhy);
+  std::optional<Decision> Best, FirstLeft;
+  for (RungId R : Candidates) {
+    Decision D = planWithRung(P, Pl, Base, S, R, Opts, costedPlan);
+    if (D.MissedName) {
+      if (!FirstLeft)
+        FirstLeft = std::move(D);
+    } else if (!Best || D.P.FastCost < Best->P.FastCost) {
+      Best = std::move(D);
     }
-    if (!Fmul) {
-      bool Wide = *S >= PaperCore.ExponentLimit;
-      Pl.Mul = Wide ? Multiplier::Wide : Multiplier::Paper;
-      Pl.Fixed = exponentToFixed(APFloat(*S), Pl.core().FixedMax);
-    }
-  } else {
-    if (Opts.Policy == MissingFactPolicy::Leave)
-      return Decision::leave("ExponentNotConstant",
-                             "the exponent is not a compile-time constant "
-                             "(policy=leave)");
-    if (TotalAllowed)
-      return costedPlan(planTotal(Pl, Base));
-    Pl.GuardExponent = true;
   }
-
-  // The base must be in [0, 1].
-  if (!Base.inUnitInterval()) {
-    if (Opts.Policy == MissingFactPolicy::Leave)
-      return Decision::leave("BaseNotInUnitInterval", baseGaps(Base));
-    if (TotalAllowed)
-      return costedPlan(planTotal(Pl, Base));
-    // The lower check tests the sign bit (so -0 and, under DAZ, negative
-    // subnormals take the call too); the upper one is an ordered compare,
-    // which also rejects NaN.
-    Pl.GuardLow = Base.Lo < 0.0;
-    Pl.GuardHigh = Base.Hi > 1.0;
-    Pl.GuardNaN = Base.MayBeNaN && !Pl.GuardHigh;
-    // Past the guard the base is in [0, 1] and not NaN.
-    Base.Lo = std::max(Base.Lo, 0.0);
-    Base.Hi = std::min(Base.Hi, 1.0);
-    Base.MayBeNaN = false;
-  }
-
-  // With s >= 1 a subnormal base has s * -log2(x) >= 126 even without the
-  // renormalization (-log2 of the raw bits is at least 126): the datapath
-  // underflows to +0 for it as the full one does. (Zero would too, but its
-  // case stays: it is what keeps -0 safe, see saturate.)
-  bool AtLeastOne = S && (Fmul ? float(*S) >= 1.0f : Pl.Fixed >= (1u << 16));
-  SiteFacts &F = Pl.Facts;
-  F.BaseMayBeSubnormal = Base.mayBeSubnormal() && !AtLeastOne;
-  F.BaseMayBeZero = Base.mayBeZero();
-  F.BaseMayBeOne = Base.mayBeOne();
-  F.ExponentMayBeZero = !S; // A positive constant is never 0 in the register.
-  return costedPlan(Pl);
+  return Best ? std::move(*Best) : std::move(*FirstLeft);
 }
 
 } // namespace fastpow

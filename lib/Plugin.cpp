@@ -41,6 +41,16 @@ namespace {
 /// host is known to be the LLVM the plugin was built for: cl::opt's
 /// constructors reach into LLVM's internals, and in another release they
 /// crash while the library is still being loaded.
+/// An error budget on the command line: a number in (0, 1], or an error.
+struct BudgetParser : cl::parser<double> {
+  using cl::parser<double>::parser;
+  bool parse(cl::Option &O, StringRef Name, StringRef Arg, double &Value) {
+    if (!parseBudget(Arg, Value))
+      return O.error("'" + Arg + "' is not an error bound in (0, 1]");
+    return false;
+  }
+};
+
 struct CommandLine {
   cl::opt<bool> FastSpecular{
       "fast-specular", cl::init(false),
@@ -60,15 +70,27 @@ struct CommandLine {
                  clEnumValN(MissingFactPolicy::Leave, "leave",
                             "leave such calls alone"))};
 
-  cl::opt<CoreChoice> Core{
-      "fast-specular-variant", cl::init(CoreChoice::Fmul),
-      cl::desc("How s * log2(x) is multiplied in float pow calls"),
-      cl::values(clEnumValN(CoreChoice::Fmul, "fmul",
-                            "the log in float times s: s < 65536, no "
-                            "64-bit multiply (default)"),
-                 clEnumValN(CoreChoice::Paper, "paper",
-                            "the paper's 8.16 integer datapath, bit for bit "
-                            "(the wide core for s >= 256)"))};
+  cl::opt<RungId> Variant{
+      "fast-specular-variant", cl::init(RungId::Fmul),
+      cl::desc("The rung of the accuracy ladder for float pow calls (default: "
+               "fmul, or with an error budget the cheapest rung that meets it)"),
+      cl::values(clEnumValN(RungId::Paper, "paper", rung(RungId::Paper).Summary),
+                 clEnumValN(RungId::Fmul, "fmul", rung(RungId::Fmul).Summary),
+                 clEnumValN(RungId::Poly3, "poly3", rung(RungId::Poly3).Summary),
+                 clEnumValN(RungId::Poly4, "poly4", rung(RungId::Poly4).Summary),
+                 clEnumValN(RungId::Poly5, "poly5", rung(RungId::Poly5).Summary),
+                 clEnumValN(RungId::Poly6, "poly6", rung(RungId::Poly6).Summary))};
+
+  cl::opt<double, false, BudgetParser> MaxAbsError{
+      "fast-specular-max-abs-error", cl::init(0.0), cl::value_desc("E"),
+      cl::desc("Error budget: the cheapest rung whose maximum absolute error "
+               "is at most E, for every pow call (also those with an exponent "
+               "below 1)")};
+
+  cl::opt<double, false, BudgetParser> MaxRelError{
+      "fast-specular-max-rel-error", cl::init(0.0), cl::value_desc("E"),
+      cl::desc("Error budget: the cheapest rung whose relative error is at "
+               "most E for every normal result")};
 
   cl::opt<bool> CostModel{
       "fast-specular-cost-model", cl::init(true),
@@ -121,7 +143,10 @@ static FastpowOptions pipelineOptions(bool Late) {
   const CommandLine &CL = *commandLine();
   FastpowOptions Opts;
   Opts.Policy = Late ? CL.Policy.getValue() : MissingFactPolicy::Leave;
-  Opts.Core = CL.Core;
+  if (CL.Variant.getNumOccurrences())
+    Opts.Rung = CL.Variant.getValue();
+  Opts.MaxAbsError = CL.MaxAbsError;
+  Opts.MaxRelError = CL.MaxRelError;
   Opts.AllowDouble = CL.AllowDouble;
   Opts.UseCostModel = CL.CostModel;
   Opts.MaxChainMultiplies = CL.MaxChain;

@@ -7,11 +7,13 @@
 #include "fastpow/fastpow.h"
 #include "fastpow/Chain.h"
 #include "fastpow/Datapath.h"
+#include "fastpow/Rungs.h"
 #include "fastpow/ScalarOps.h"
 
 #include "fastpow/FloatBits.h"
 
 #include <cstring>
+#include <limits>
 
 using namespace fastpow;
 
@@ -58,6 +60,43 @@ uint32_t fastpow_fmul_bits(uint32_t BaseBits, float S) {
 
 float fastpowf_fmul(float Base, float S) {
   return floatOf(fastpow_fmul_bits(bitsOf(Base), S));
+}
+
+int fastpow_rung_count(void) { return int(NumRungs); }
+
+static bool validRung(int R) { return R >= 0 && unsigned(R) < NumRungs; }
+
+const char *fastpow_rung_name(int R) { return validRung(R) ? Rungs[R].Name : nullptr; }
+
+int fastpow_rung_find(const char *Name) {
+  const Rung *R = Name ? findRung(Name) : nullptr;
+  return R ? int(R->Id) : -1;
+}
+
+double fastpow_rung_max_abs_error(int R) { return validRung(R) ? Rungs[R].MaxAbsError : -1; }
+
+double fastpow_rung_max_rel_error(int R) { return validRung(R) ? Rungs[R].MaxRelError : -1; }
+
+double fastpow_rung_exponent_limit(int R) {
+  return validRung(R) ? Rungs[R].ExponentLimit : 0;
+}
+
+uint32_t fastpow_rung_bits(int R, uint32_t BaseBits, float S) {
+  if (!validRung(R))
+    return bitsOf(std::numeric_limits<float>::quiet_NaN());
+  const Rung &Row = Rungs[R];
+  ScalarOps O;
+  if (Row.Poly)
+    return fastpowPolyBits(O, BaseBits, S, *Row.Poly);
+  if (Row.Id == RungId::Fmul)
+    return fastpowFmulBits(O, BaseBits, S);
+  if (S < PaperCore.ExponentLimit) // The paper rung: 8.16, 16.16 from 256.
+    return fastpow_bits(BaseBits, fastpow_exponent_to_fixed(S));
+  return fastpow_wide_bits(BaseBits, fastpow_exponent_to_fixed_wide(S));
+}
+
+float fastpowf_rung(int R, float Base, float S) {
+  return floatOf(fastpow_rung_bits(R, bitsOf(Base), S));
 }
 
 double fastpow_f64_fixed(double Base, uint32_t SFixed) {

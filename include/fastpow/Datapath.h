@@ -16,7 +16,7 @@
 // fmul, minReal(a, c) (a < c ? a : c, so c for a NaN a), truncToWord (float
 // to signed int, toward zero; only ever given values in [0, 2^31)),
 // maxReal(a, c) (a > c ? a : c), realToBits, fsubFrom(c, a), faddConst,
-// fmulConst, realAbsBelow(a, c) (|a| < c), selectReal, realIsZero, bitsAreZero (the float the bits encode is +-0), bitsToReal,
+// fmulConst, fsub, realAbsBelow(a, c) (|a| < c), selectReal, realIsZero, bitsAreZero (the float the bits encode is +-0), bitsToReal,
 // and litReal.
 // Arithmetic wraps
 // modulo 2^32 (2^64 for Wide), shift amounts are always below the width.
@@ -272,6 +272,113 @@ typename Ops::Word fastpowFmulBits(Ops &O, typename Ops::Word X,
   return saturate(
       O, Result, [&] { return O.eq(X, O.lit(k::OneBits)); },
       [&] { return O.bitsAreZero(X); }, [&] { return O.realIsZero(S); }, F);
+}
+
+/// A polynomial rung of the accuracy ladder (fastpow/Rungs.h): the same
+/// three steps (log2 of the mantissa, a multiply by s, 2^frac built into the
+/// float fields), each step a polynomial in float instead of three
+/// segments. Coefficients from tools/report/fit_polynomials.py.
+struct PolyRung {
+  const float *Log; // log2(1 + t) = t * (Log[0] + t * (Log[1] + ...)).
+  unsigned LogTerms;
+  const float *Exp; // 2^-y = Exp[0] + y * (Exp[1] + ...), y in [0, 1).
+  unsigned ExpTerms;
+};
+
+namespace poly {
+// log2 on m in [sqrt(1/2), sqrt 2): the mantissa's reduction boundary.
+constexpr uint32_t ReductionBits = 0x3F3504F3u;
+inline constexpr float Log3[] = {1.4441770315170288f, -0.7511351108551025f,
+                                 0.4496099054813385f};
+inline constexpr float Log4[] = {1.4421656131744385f, -0.7257110476493835f,
+                                 0.5142492651939392f, -0.31600260734558105f};
+inline constexpr float Log5[] = {1.4426462650299072f, -0.7205549478530884f,
+                                 0.4853065609931946f, -0.3908926844596863f,
+                                 0.2547520399093628f};
+inline constexpr float Log6[] = {1.4427021741867065f, -0.7211706638336182f,
+                                 0.47976619005203247f, -0.36756858229637146f,
+                                 0.31878790259361267f, -0.20084312558174133f};
+inline constexpr float Exp2[] = {1.0f, -0.6698830127716064f, 0.16988301277160645f};
+inline constexpr float Exp3[] = {1.0f, -0.6914218068122864f, 0.23055578768253326f,
+                                 -0.039133984595537186f};
+inline constexpr float Exp4[] = {1.0f, -0.6930558681488037f, 0.23940567672252655f,
+                                 -0.053127679973840714f, 0.006777873262763023f};
+} // namespace poly
+
+inline constexpr PolyRung Poly3Rung{poly::Log3, 3, poly::Exp2, 3};
+inline constexpr PolyRung Poly4Rung{poly::Log4, 4, poly::Exp3, 4};
+inline constexpr PolyRung Poly5Rung{poly::Log5, 5, poly::Exp4, 5};
+inline constexpr PolyRung Poly6Rung{poly::Log6, 6, poly::Exp4, 5};
+
+/// C[0] + X * (C[1] + X * (...)), one multiply and one add a term (no FMA,
+/// so that every backend rounds alike).
+template <class Ops>
+typename Ops::Real horner(Ops &O, typename Ops::Real X, const float *C,
+                          unsigned Terms) {
+  auto Acc = O.litReal(C[Terms - 1]);
+  for (unsigned I = Terms - 1; I-- > 0;)
+    Acc = O.faddConst(O.fmul(Acc, X), C[I]);
+  return Acc;
+}
+
+/// -log2(x) as a float for the magnitude bits of x in [0, 1]: the exponent
+/// k and m in [sqrt(1/2), sqrt 2) with x = 2^k m, so that t = m - 1 is exact
+/// and small next to 1, where the log must be accurate relative to itself
+/// (x^s = 2^(s log2 x) multiplies its error by s).
+template <class Ops>
+typename Ops::Real negLogPoly(Ops &O, typename Ops::Word Mag,
+                              const SiteFacts &F, const PolyRung &R) {
+  auto Normal = Mag;
+  auto ExtraLog = O.lit(0);
+  if (F.BaseMayBeSubnormal) { // As in negLogOfFloat: m * 2^-149.
+    auto IsSubnormal = O.ult(Mag, O.lit(k::MinNormalBits));
+    Normal = O.name(O.select(IsSubnormal, O.intToFloatBits(Mag), Mag),
+                    "fastpow.normal");
+    ExtraLog = O.select(IsSubnormal, O.lit(149), O.lit(0));
+  }
+  auto K = O.ashr(O.sub(Normal, O.lit(poly::ReductionBits)), 23);
+  auto MBits = O.sub(Normal, O.shl(K, 23));
+  auto T = O.name(O.faddConst(O.bitsToReal(MBits), -1.0f), "fastpow.t");
+  auto P = horner(O, T, R.Log, R.LogTerms);
+  auto Log2M = O.fmul(P, T);
+  auto IntPart = O.toReal(O.sub(ExtraLog, K));
+  return O.name(O.fsub(IntPart, Log2M), "fastpow.neglog");
+}
+
+/// 2^-P for P = s * -log2(x) >= 0: n = trunc(P), 2^-(P - n) by the
+/// polynomial (in (1/2, 1], exactly 1 and 1/2 at the ends, so the result is
+/// continuous where n steps), n subtracted from its exponent field; 0 once
+/// n >= 126 (no normal encoding). P is clamped to [0, 126] first, which also
+/// takes NaN to 126.
+template <class Ops>
+typename Ops::Word powOfNegLogPoly(Ops &O, typename Ops::Real NegLog,
+                                   typename Ops::Real S, const PolyRung &R) {
+  auto Product = O.name(O.fmul(NegLog, S), "fastpow.product");
+  auto Clamped = O.maxReal(O.minReal(Product, 126.0f), 0.0f);
+  auto N = O.name(O.truncToWord(Clamped), "fastpow.n");
+  auto Y = O.fsub(Clamped, O.toReal(N)); // Exact.
+  auto Q = horner(O, Y, R.Exp, R.ExpTerms);
+  auto Bits = O.sub(O.realToBits(Q), O.shl(N, 23));
+  auto Underflow = O.ult(O.lit(125), N);
+  return O.select(Underflow, O.lit(0), Bits);
+}
+
+/// A polynomial rung's datapath: bits of x^s for x in [0, 1] (float bits,
+/// -0 included) and a float s >= 0 (any size: the log's error is relative,
+/// so the bound holds for every s). x = 1 gives exactly 1 and s = 0 exactly
+/// 1 without a case of their own; only x = 0 needs one (and then s = 0).
+template <class Ops>
+typename Ops::Word fastpowPolyBits(Ops &O, typename Ops::Word X,
+                                   typename Ops::Real S, const PolyRung &R,
+                                   const SiteFacts &F = SiteFacts()) {
+  auto Mag = O.name(O.band(X, O.lit(k::MagMask)), "fastpow.mag");
+  auto Result = powOfNegLogPoly(O, negLogPoly(O, Mag, F, R), S, R);
+  SiteFacts Cases = F;
+  Cases.BaseMayBeOne = false;
+  Cases.ExponentMayBeZero = F.ExponentMayBeZero && F.BaseMayBeZero;
+  return saturate(
+      O, Result, [&] { return O.eq(X, O.lit(k::OneBits)); },
+      [&] { return O.bitsAreZero(X); }, [&] { return O.realIsZero(S); }, Cases);
 }
 
 /// The datapath for a double x in [0, 1], given as its high and low words,

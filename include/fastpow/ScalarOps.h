@@ -60,6 +60,7 @@ struct ScalarOps {
   static Real minReal(Real A, float C) { return A < C ? A : C; }
   static Real maxReal(Real A, float C) { return A > C ? A : C; }
   static Real fsubFrom(float C, Real A) { return C - A; }
+  static Real fsub(Real A, Real B) { return A - B; }
   static Real faddConst(Real A, float C) { return A + C; }
   static Real fmulConst(Real A, float C) { return A * C; }
   static Bool realAbsBelow(Real A, float C) { return A < C && A > -C; }

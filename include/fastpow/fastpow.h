@@ -57,6 +57,19 @@ float fastpowf_wide(float base, float s);
 uint32_t fastpow_fmul_bits(uint32_t base_bits, float s);
 float fastpowf_fmul(float base, float s);
 
+/* The accuracy ladder (fastpow/Rungs.h has the table): rungs 0 to
+ * fastpow_rung_count() - 1, from the paper's datapath to polynomials. Each
+ * computes base^s for base in [0, 1] and s in [0, its exponent limit), the
+ * bits the pass emits for that rung. */
+int fastpow_rung_count(void);
+const char *fastpow_rung_name(int rung);
+int fastpow_rung_find(const char *name); /* -1 when there is none */
+double fastpow_rung_max_abs_error(int rung);
+double fastpow_rung_max_rel_error(int rung); /* inf: unbounded */
+double fastpow_rung_exponent_limit(int rung);
+uint32_t fastpow_rung_bits(int rung, uint32_t base_bits, float s);
+float fastpowf_rung(int rung, float base, float s);
+
 /* Double base in [0, 1], 8.16 exponent; the result is a float widened.
  * fastpow_f64 converts s to float, then to 8.16. */
 double fastpow_f64_fixed(double base, uint32_t s_fixed);

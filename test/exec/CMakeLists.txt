@@ -6,15 +6,28 @@ set(dir ${CMAKE_CURRENT_SOURCE_DIR})
 set(out ${CMAKE_CURRENT_BINARY_DIR})
 fastpow_compile_kernel(OUTPUT ${out}/kernels_fast.o SOURCE ${dir}/kernels.c
   PREFIX fast FLAGS -O2 -mllvm -fast-specular -mllvm -fast-specular-cost-model=false -mllvm -fast-specular-double)
+# The named rungs are built with an error budget, so that exponents below 1
+# are in scope too (the default build leaves them alone).
+set(budget -mllvm -fast-specular-max-abs-error=0.02)
 fastpow_compile_kernel(OUTPUT ${out}/kernels_paper.o SOURCE ${dir}/kernels.c
   PREFIX paper FLAGS -O2 -mllvm -fast-specular -mllvm -fast-specular-cost-model=false -mllvm -fast-specular-double
-  -mllvm -fast-specular-variant=paper)
+  -mllvm -fast-specular-variant=paper ${budget})
+set(rung_objects)
+foreach(rung poly3 poly4 poly5 poly6)
+  fastpow_compile_kernel(OUTPUT ${out}/kernels_${rung}.o SOURCE ${dir}/kernels.c
+    PREFIX ${rung} FLAGS -O2 -mllvm -fast-specular -mllvm -fast-specular-cost-model=false -mllvm -fast-specular-double
+    -mllvm -fast-specular-variant=${rung} ${budget})
+  fastpow_compile_kernel(OUTPUT ${out}/kernels_std_${rung}.o SOURCE ${dir}/kernels_std.cpp
+    PREFIX ${rung} FLAGS -O2 -mllvm -fast-specular -mllvm -fast-specular-cost-model=false
+    -mllvm -fast-specular-variant=${rung} ${budget})
+  list(APPEND rung_objects ${out}/kernels_${rung}.o ${out}/kernels_std_${rung}.o)
+endforeach()
 fastpow_compile_kernel(OUTPUT ${out}/kernels_libm.o SOURCE ${dir}/kernels.c
   PREFIX libm FLAGS -O2)
 fastpow_compile_kernel(OUTPUT ${out}/kernels_std_fast.o SOURCE ${dir}/kernels_std.cpp
   PREFIX fast FLAGS -O2 -mllvm -fast-specular -mllvm -fast-specular-cost-model=false)
 fastpow_compile_kernel(OUTPUT ${out}/kernels_std_paper.o SOURCE ${dir}/kernels_std.cpp
-  PREFIX paper FLAGS -O2 -mllvm -fast-specular -mllvm -fast-specular-cost-model=false -mllvm -fast-specular-variant=paper)
+  PREFIX paper FLAGS -O2 -mllvm -fast-specular -mllvm -fast-specular-cost-model=false -mllvm -fast-specular-variant=paper ${budget})
 fastpow_compile_kernel(OUTPUT ${out}/kernels_std_libm.o SOURCE ${dir}/kernels_std.cpp
   PREFIX libm FLAGS -O2)
 fastpow_compile_kernel(OUTPUT ${out}/kernels_total_fast.o SOURCE ${dir}/kernels_total.c
@@ -22,7 +35,7 @@ fastpow_compile_kernel(OUTPUT ${out}/kernels_total_fast.o SOURCE ${dir}/kernels_
 add_executable(fastpow_exec_test ExecTest.cpp
   ${out}/kernels_fast.o ${out}/kernels_paper.o ${out}/kernels_libm.o
   ${out}/kernels_std_fast.o ${out}/kernels_std_paper.o ${out}/kernels_std_libm.o
-  ${out}/kernels_total_fast.o)
+  ${out}/kernels_total_fast.o ${rung_objects})
 target_link_libraries(fastpow_exec_test PRIVATE fastpow_runtime m Threads::Threads)
 if(FASTPOW_SANITIZE)
   add_test(NAME exec-bit-exact COMMAND fastpow_exec_test --quick)

@@ -57,6 +57,10 @@ struct material {
 #define paper_DECLARE(name, s)                                                 \
   float paper_##name(float);                                                   \
   void paper_row_##name(float *, const float *, int);
+#define poly3_DECLARE(name, s) float poly3_##name(float); void poly3_row_##name(float *, const float *, int);
+#define poly4_DECLARE(name, s) float poly4_##name(float); void poly4_row_##name(float *, const float *, int);
+#define poly5_DECLARE(name, s) float poly5_##name(float); void poly5_row_##name(float *, const float *, int);
+#define poly6_DECLARE(name, s) float poly6_##name(float); void poly6_row_##name(float *, const float *, int);
 #define libm_DECLARE(name, s)                                                  \
   float libm_##name(float);                                                    \
   void libm_row_##name(float *, const float *, int);
@@ -64,6 +68,10 @@ struct material {
 extern "C" {
 BUILD_KERNELS(fast)
 BUILD_KERNELS(paper)
+BUILD_KERNELS(poly3)
+BUILD_KERNELS(poly4)
+BUILD_KERNELS(poly5)
+BUILD_KERNELS(poly6)
 BUILD_KERNELS(libm)
 float fast_total_any(float);
 float fast_total_runtime(float, float);
@@ -141,7 +149,8 @@ struct ConstantKernel {
 /// One -fast-specular build of the kernels and the reference it must match.
 struct Build {
   const char *Variant;
-  bool Fmul; // The default fmul core; else variant=paper.
+  int Rung;    // Its row of the ladder (fastpow/Rungs.h).
+  bool Budget; // Built with an error budget: exponents below 1 are in scope.
   std::vector<ConstantKernel> Kernels;
   float (*BelowOnly)(float), (*Material)(const material *, float);
   double (*Dbl)(double);
@@ -151,32 +160,47 @@ struct Build {
   void (*RowPerElement)(float *, const float *, const int *, const float *, int);
 
   /// The reference of the datapath this build uses, s in its range.
-  float datapath(float X, float S) const {
-    if (Fmul)
-      return fastpowf_fmul(X, S);
-    return S >= 256.0f ? fastpowf_wide(X, S) : fastpowf(X, S);
+  float datapath(float X, float S) const { return fastpowf_rung(Rung, X, S); }
+  /// Whether a run-time exponent takes the fast path (8.16 below 256 for
+  /// the paper's rung; the polynomials only check the sign).
+  bool exponentInRange(float S) const {
+    double Limit = fastpow_rung_exponent_limit(Rung);
+    if (std::strcmp(Variant, "paper") == 0)
+      Limit = 256;
+    return S >= 0 && (std::isinf(Limit) || S < Limit);
   }
-  /// Whether a run-time exponent takes the fast path.
-  bool exponentInRange(float S) const { return S >= 0 && S < (Fmul ? 65536 : 256); }
+  /// Whether the bound of this build's rung holds.
+  double bound() const { return fastpow_rung_max_abs_error(Rung); }
 };
 
 // A Build of the kernels compiled with prefix P (fast_ or paper_).
 #define KERNEL_ENTRY(P, name, s) {#name, s, P##_##name, libm_##name, P##_row_##name, libm_row_##name},
 #define fast_ENTRY(name, s) KERNEL_ENTRY(fast, name, s)
 #define paper_ENTRY(name, s) KERNEL_ENTRY(paper, name, s)
-#define BUILD(P, Variant, Fmul)                                                \
+#define poly3_ENTRY(name, s) KERNEL_ENTRY(poly3, name, s)
+#define poly4_ENTRY(name, s) KERNEL_ENTRY(poly4, name, s)
+#define poly5_ENTRY(name, s) KERNEL_ENTRY(poly5, name, s)
+#define poly6_ENTRY(name, s) KERNEL_ENTRY(poly6, name, s)
+#define BUILD(P, Variant, Budget)                                              \
   Build {                                                                      \
-    Variant, Fmul, {EXPONENTS(P##_ENTRY)}, P##_below_only, P##_material,       \
+    Variant, fastpow_rung_find(Variant), Budget, {EXPONENTS(P##_ENTRY)},       \
+        P##_below_only, P##_material,                                          \
         P##_dbl, P##_powi1000, P##_std_pow, P##_std_material,                  \
         P##_row_below_only, P##_row_raw, P##_row_invariant, P##_row_per_element \
   }
 
-Build fmulBuild() { return BUILD(fast, "fmul", true); }
-Build paperBuild() { return BUILD(paper, "paper", false); }
+/// The default build (fmul, no budget), and one per named rung with a budget.
+std::vector<Build> builds() {
+  return {BUILD(fast, "fmul", false),  BUILD(paper, "paper", true),
+          BUILD(poly3, "poly3", true), BUILD(poly4, "poly4", true),
+          BUILD(poly5, "poly5", true), BUILD(poly6, "poly6", true)};
+}
 
 /// The reference for powf(clamp01(x), s) as the pass lowers it: a multiply
 /// chain for small integers, else the build's datapath.
 float referenceFor(const Build &B, float S, float X) {
+  if (!B.Budget && S > 0 && S < 1) // Not specular: left alone.
+    return ::powf(X, S);
   if (S == std::floor(S) && S >= 1 &&
       fastpow::chainMultiplies(unsigned(S)) <= fastpow::DefaultMaxChainMultiplies)
     return fastpow_chain_f32(X, unsigned(S));
@@ -215,7 +239,7 @@ void checkRowExhaustive(const Build &B, const ConstantKernel &K) {
 }
 
 void checkErrorBound(const char *Name, const std::function<float(float)> &Fast,
-                     float S) {
+                     float S, double Bound) {
   // Over (0, 1): within the bound of docs/ACCURACY.md.
   double Worst = 0;
   for (uint32_t B = 1; B < 0x3F800000; B += 61) {
@@ -224,7 +248,7 @@ void checkErrorBound(const char *Name, const std::function<float(float)> &Fast,
   }
   char Detail[64];
   std::snprintf(Detail, sizeof Detail, "max abs error %.6f", Worst);
-  report(Worst <= fastpow_max_abs_error(), "vs double pow, within bound", Name, Detail);
+  report(Worst <= Bound, "vs double pow, within bound", Name, Detail);
 }
 
 void checkCallForms(const Build &B, const std::vector<float> &In) {
@@ -235,7 +259,7 @@ void checkCallForms(const Build &B, const std::vector<float> &In) {
   };
   expectSameBits("guarded: reference in, libm out", "below_only", In, B.BelowOnly, BelowOnly);
   expectSameBits("guarded: std::pow", "std_pow", In, B.StdPow, BelowOnly);
-  checkErrorBound("below_only", B.BelowOnly, 47.3f);
+  checkErrorBound("below_only", B.BelowOnly, 47.3f, B.bound());
 
   // A run-time exponent: the fast path where it is in range, libm outside.
   for (float S : {0.0f, 0.5f, 6.35f, 47.3f, 255.9f, 256.0f, 1000.0f, 1425.0f,
@@ -277,7 +301,8 @@ void checkCallForms(const Build &B, const std::vector<float> &In) {
                    double C = std::fmax(std::fmin(double(D), 1.0), 0.0);
                    return float(fastpow_f64(C, 47.3));
                  });
-  checkErrorBound("dbl", [&](float D) { return float(B.Dbl(D)); }, 47.3f);
+  checkErrorBound("dbl", [&](float D) { return float(B.Dbl(D)); }, 47.3f,
+                  fastpow_max_abs_error());
 
   // __builtin_powif(x, 1000): the datapath (the chain would be too long).
   expectSameBits("powi: reference", "powi1000", In, B.Powi1000,
@@ -380,20 +405,30 @@ int main(int argc, char **argv) {
   // --quick: the sanitizer build's run, 10^6 inputs and no exhaustive rows;
   // what it is for is the host code's memory and UB, not more inputs.
   bool Quick = argc > 1 && std::strcmp(argv[1], "--quick") == 0;
-  std::vector<float> In = chosenInputs(Quick ? 1000000 : 10000000);
-  for (const Build &B : {fmulBuild(), paperBuild()}) {
-    std::printf("-- -fast-specular-variant=%s\n", B.Variant);
+  std::vector<float> All = chosenInputs(Quick ? 1000000 : 10000000);
+  // The polynomial rungs share one template: 2 * 10^6 inputs each.
+  std::vector<float> Fewer = chosenInputs(Quick ? 1000000 : 2000000);
+  for (const Build &B : builds()) {
+    bool Segments = B.Rung <= 1; // paper and fmul.
+    const std::vector<float> &In = Segments ? All : Fewer;
+    std::printf("-- -fast-specular-variant=%s%s\n", B.Variant,
+                B.Budget ? " with an error budget" : "");
     for (const ConstantKernel &K : B.Kernels) {
       checkConstantKernel(B, K, In);
-      if (K.S != 0)
-        checkErrorBound(K.Name, K.Fast, K.S);
+      if (K.S != 0 && (B.Budget || K.S >= 1)) // (Else left to libm.)
+        checkErrorBound(K.Name, K.Fast, K.S, B.bound());
     }
+    // Every float through the vector loops: four exponents for the segment
+    // rungs, two for poly5 (the polynomial rungs share one template).
+    bool Exhaustive = Segments || std::strcmp(B.Variant, "poly5") == 0;
     for (const ConstantKernel &K : B.Kernels)
-      if (!Quick && (K.S == 6.35f || K.S == 60.0f || K.S == 0.5f || K.S == 1000.0f))
+      if (!Quick && Exhaustive &&
+          (K.S == 6.35f || K.S == 1000.0f || (Segments && (K.S == 60.0f || K.S == 0.5f))))
         checkRowExhaustive(B, K);
     checkCallForms(B, In);
     checkGuardedLoops(B, In);
   }
+  const std::vector<float> &In = All;
   expectSameBits("without flag == libm powf", "std_pow", In, libm_std_pow,
                  [](float D) { return ::powf(D > 0.f ? D : 0.f, 47.3f); });
   checkTotal(In);

@@ -58,7 +58,7 @@ define <4 x float> @powi_vector(<4 x float> %x, i32 %n) {
 }
 
 ; 65536 and beyond (infinity included) are left to libm, or the total form.
-; REMARK: left 'llvm.pow.f32' alone: the exponent is outside (0, 65536); policy=total takes it
+; REMARK: left 'llvm.pow.f32' alone: the exponent is outside (0, 65536) of rung '{{paper|fmul}}'; policy=total takes it
 ; CHECK-LABEL: @infinite(
 ; CHECK:       call float @llvm.pow.f32(float %c, float 0x7FF0000000000000)
 define float @infinite(float %x) {
@@ -68,7 +68,7 @@ define float @infinite(float %x) {
   ret float %r
 }
 
-; REMARK: left 'llvm.pow.f32' alone: the exponent is outside (0, 65536); policy=total takes it
+; REMARK: left 'llvm.pow.f32' alone: the exponent is outside (0, 65536) of rung '{{paper|fmul}}'; policy=total takes it
 ; CHECK-LABEL: @negative(
 ; CHECK:       call float @llvm.pow.f32(float %c, float -2.500000e+00)
 define float @negative(float %x) {

@@ -4,9 +4,9 @@
 ; RUN: FileCheck --check-prefix=REMARK %s < %t.remarks
 
 ; Negative, huge and NaN exponents need policy=total.
-; REMARK: left 'llvm.pow.f32' alone: the exponent is outside (0, 65536); policy=total takes it
-; REMARK: left 'llvm.pow.f32' alone: the exponent is outside (0, 65536); policy=total takes it
-; REMARK: left 'llvm.pow.f32' alone: the exponent is outside (0, 65536); policy=total takes it
+; REMARK: left 'llvm.pow.f32' alone: the exponent is outside (0, 65536) of rung '{{paper|fmul}}'; policy=total takes it
+; REMARK: left 'llvm.pow.f32' alone: the exponent is outside (0, 65536) of rung '{{paper|fmul}}'; policy=total takes it
+; REMARK: left 'llvm.pow.f32' alone: the exponent is outside (0, 65536) of rung '{{paper|fmul}}'; policy=total takes it
 ; CHECK-LABEL: @exponent_out_of_range(
 ; CHECK:       call float @llvm.pow.f32(float %c, float -1.500000e+00)
 ; CHECK:       call float @llvm.pow.f32(float %c, float 6.553600e+04)

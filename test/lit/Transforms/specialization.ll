@@ -1,6 +1,6 @@
 ; (The paper's core, variant=paper: fmul.ll has the default core's forms.)
 ; Checks the call site already settles are left out of the sequence.
-; RUN: %fastpow-opt -passes='fastpow<variant=paper>' -S %s | FileCheck %s
+; RUN: %fastpow-opt -passes='fastpow<variant=paper;max-abs-error=0.02>' -S %s | FileCheck %s
 
 ; The base is in [0.25, 0.5]: no subnormal renormalization, and neither the
 ; x == 0 nor the x == 1 check.

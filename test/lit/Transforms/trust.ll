@@ -1,11 +1,11 @@
 ; Regressions from an independent differential fuzz (issue 7): each case
 ; failed before its fix.
-; RUN: %fastpow-opt -passes='fastpow<double;no-cost-model>' -pass-remarks-missed=fastpow -S %s 2>%t.remarks | FileCheck %s
+; RUN: %fastpow-opt -passes='fastpow<double;no-cost-model;max-abs-error=0.02>' -pass-remarks-missed=fastpow -S %s 2>%t.remarks | FileCheck %s
 ; RUN: FileCheck --check-prefix=REMARK %s < %t.remarks
-; RUN: %fastpow-opt -passes='fastpow<no-cost-model>' -pass-remarks-missed=fastpow -S %s 2>%t.nodouble | FileCheck %s --check-prefix=NODOUBLE
+; RUN: %fastpow-opt -passes='fastpow<no-cost-model;max-abs-error=0.02>' -pass-remarks-missed=fastpow -S %s 2>%t.nodouble | FileCheck %s --check-prefix=NODOUBLE
 ; RUN: FileCheck --check-prefix=NODOUBLE-REMARK %s < %t.nodouble
 ; -0 stays safe whatever InstCombine makes of the sign mask afterwards.
-; RUN: %fastpow-opt -passes='fastpow<no-cost-model>,instcombine' -S %s | FileCheck %s --check-prefix=LATER
+; RUN: %fastpow-opt -passes='fastpow<no-cost-model;max-abs-error=0.02>,instcombine' -S %s | FileCheck %s --check-prefix=LATER
 
 ; bfloat has float's exponent range: its fpext can be subnormal, so the
 ; renormalization stays (bf16 0x0001 is 2^-133).

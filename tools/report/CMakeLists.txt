@@ -1,0 +1,67 @@
+# fastpow-report: every rung (rung_kernels.c, compiled with the plugin once
+# per rung and flag set) beside the peers (peer_kernels.c, sleef_kernels.c,
+# compiled without it), timed and measured in one run; plot.py draws the
+# PNGs with matplotlib.
+find_package(Threads REQUIRED)
+find_path(FASTPOW_SLEEF_INCLUDE sleef.h PATH_SUFFIXES x86_64-linux-gnu)
+find_library(FASTPOW_SLEEF_LIBRARY sleef)
+find_path(FASTPOW_JSON_INCLUDE nlohmann/json.hpp)
+find_program(FASTPOW_PYTHON NAMES python3 PATHS /usr/bin NO_DEFAULT_PATH)
+if(NOT FASTPOW_SLEEF_INCLUDE OR NOT FASTPOW_SLEEF_LIBRARY OR NOT FASTPOW_JSON_INCLUDE)
+  message(STATUS "Fastpow: no report tool (needs libsleef-dev and nlohmann-json3-dev)")
+  return()
+endif()
+
+set(dir ${CMAKE_CURRENT_SOURCE_DIR})
+set(out ${CMAKE_CURRENT_BINARY_DIR})
+set(flagsets O3 native novec)
+set(flags_O3 -O3)
+set(flags_native -O3 -march=native)
+set(flags_novec -O3 -fno-vectorize -fno-slp-vectorize)
+
+# The rungs, read from the one table (fastpow/Rungs.h).
+file(STRINGS ${CMAKE_SOURCE_DIR}/include/fastpow/Rungs.h rung_rows
+     REGEX "^ *\\{RungId::[A-Za-z0-9]+, \"[a-z0-9]+\"")
+set(rungs)
+set(rungs_inc "")
+foreach(row ${rung_rows})
+  string(REGEX REPLACE ".*\"([a-z0-9]+)\".*" "\\1" name "${row}")
+  list(APPEND rungs ${name})
+  string(APPEND rungs_inc "FASTPOW_RUNG(${name})\n")
+endforeach()
+file(WRITE ${out}/rungs.inc.tmp "${rungs_inc}")
+configure_file(${out}/rungs.inc.tmp ${out}/rungs.inc COPYONLY)
+
+set(objs)
+foreach(set ${flagsets})
+  foreach(rung ${rungs})
+    set(obj ${out}/rung_${rung}_${set}.o)
+    fastpow_compile_kernel(OUTPUT ${obj} SOURCE ${dir}/rung_kernels.c PREFIX ${rung}_${set}
+      FLAGS ${flags_${set}} -mllvm -fast-specular -mllvm -fast-specular-variant=${rung}
+            -mllvm -fast-specular-max-abs-error=1 -mllvm -fast-specular-cost-model=false)
+    list(APPEND objs ${obj})
+  endforeach()
+  set(obj ${out}/peers_${set}.o)
+  fastpow_compile_kernel(OUTPUT ${obj} SOURCE ${dir}/peer_kernels.c PREFIX peers_${set}
+    FLAGS ${flags_${set}} -I${dir} DEPENDS ${dir}/Peers.h)
+  list(APPEND objs ${obj})
+endforeach()
+foreach(set O3 native)
+  set(obj ${out}/libmvec_${set}.o)
+  fastpow_compile_kernel(OUTPUT ${obj} SOURCE ${dir}/peer_kernels.c PREFIX libmvec_${set}
+    FLAGS ${flags_${set}} -fno-math-errno -fveclib=libmvec -DPEERS_LIBMVEC_ONLY -I${dir}
+    DEPENDS ${dir}/Peers.h)
+  list(APPEND objs ${obj})
+endforeach()
+add_library(fastpow_report_sleef OBJECT sleef_kernels.c)
+target_compile_options(fastpow_report_sleef PRIVATE -O3 -mavx512f)
+target_include_directories(fastpow_report_sleef PRIVATE ${FASTPOW_SLEEF_INCLUDE})
+
+add_executable(fastpow-report Report.cpp ${objs} $<TARGET_OBJECTS:fastpow_report_sleef>)
+target_include_directories(fastpow-report PRIVATE ${dir} ${out} ${FASTPOW_JSON_INCLUDE}
+                           ${LLVM_INCLUDE_DIRS})
+target_compile_definitions(fastpow-report PRIVATE
+  FASTPOW_PLOT_SCRIPT="${dir}/plot.py" FASTPOW_PYTHON="${FASTPOW_PYTHON}")
+llvm_config(fastpow-report USE_SHARED support)
+target_link_libraries(fastpow-report PRIVATE fastpow_runtime ${FASTPOW_SLEEF_LIBRARY} mvec m
+                      Threads::Threads)
