@@ -52,10 +52,12 @@ endif()
 
 include_directories(${CMAKE_SOURCE_DIR}/include)
 
+if(FASTPOW_BUILD_TESTS)
+  enable_testing() # Before tools/, which adds the report's test.
+endif()
 add_subdirectory(runtime)
 add_subdirectory(lib)
 add_subdirectory(tools)
 if(FASTPOW_BUILD_TESTS)
-  enable_testing()
   add_subdirectory(test)
 endif()

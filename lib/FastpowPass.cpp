@@ -139,6 +139,8 @@ void reportTransformed(OptimizationRemarkEmitter &ORE, const PowCall &P,
     SmallVector<StringRef, 8> Omitted = leftOut(Pl);
     if (!Omitted.empty())
       R << "; left out: " << ore::NV("LeftOut", join(Omitted, ", "));
+    if (Pl.FromScene)
+      R << "; the scene file's base and exponent ranges taken as facts";
     R << ")";
     if (Pl.guarded() && InLoop)
       R << ". In a loop the cold call stays vectorizable: a vectorized loop "
@@ -147,6 +149,9 @@ void reportTransformed(OptimizationRemarkEmitter &ORE, const PowCall &P,
     if (Pl.How == Strategy::Datapath || Pl.How == Strategy::Total)
       R << ". Cost " << ore::NV("Cost", unsigned(Pl.FastCost)) << " against the call's "
         << ore::NV("CallCost", unsigned(Pl.CallCost));
+    if (Pl.LatencyCosted)
+      R << ", latency " << ore::NV("Latency", unsigned(Pl.FastLatency)) << " against "
+        << ore::NV("CallLatency", unsigned(Pl.CallLatency));
     return R;
   });
 }

@@ -13,6 +13,7 @@
 #include "fastpow/Chain.h"
 #include "fastpow/ScalarOps.h"
 
+#include "llvm/ADT/DenseMap.h"
 #include "llvm/ADT/ScopeExit.h"
 #include "llvm/Analysis/InstSimplifyFolder.h"
 #include "llvm/IR/IRBuilder.h"
@@ -206,17 +207,28 @@ Value *emitGuardCondition(IRBuilderBase &B, const PowCall &P, const Plan &Pl) {
 
 } // namespace
 
-InstructionCost loweringCost(const PowCall &P, const Plan &Pl,
-                             const TargetTransformInfo &TTI) {
+LoweringCost loweringCost(const PowCall &P, const Plan &Pl,
+                          const TargetTransformInfo &TTI) {
   Function &F = *P.Call->getFunction();
   BasicBlock *Scratch = BasicBlock::Create(F.getContext(), "", &F);
   IRBuilder<InstSimplifyFolder> B(Scratch, InstSimplifyFolder(F.getDataLayout()));
   emitFastPath(B, P, Pl);
   if (Pl.guarded())
     emitGuardCondition(B, P, Pl);
-  InstructionCost Cost = 0;
-  for (Instruction &I : *Scratch)
-    Cost += TTI.getInstructionCost(&I, TargetTransformInfo::TCK_RecipThroughput);
+  LoweringCost Cost;
+  DenseMap<const Instruction *, double> Ready; // When each result is ready.
+  for (Instruction &I : *Scratch) {
+    Cost.Throughput += compat::costValue(
+        TTI.getInstructionCost(&I, TargetTransformInfo::TCK_RecipThroughput));
+    double Start = 0;
+    for (const Value *Op : I.operands())
+      if (auto *OpI = dyn_cast<Instruction>(Op))
+        Start = std::max(Start, Ready.lookup(OpI));
+    double Done =
+        Start + compat::costValue(TTI.getInstructionCost(&I, TargetTransformInfo::TCK_Latency));
+    Ready[&I] = Done;
+    Cost.Latency = std::max(Cost.Latency, Done);
+  }
   for (Instruction &I : *Scratch)
     I.dropAllReferences();
   Scratch->eraseFromParent();

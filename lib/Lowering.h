@@ -15,11 +15,15 @@ namespace fastpow {
 /// converts it (through single precision, then to fixed point).
 uint32_t exponentToFixed(const llvm::APFloat &S, uint32_t FixedMax);
 
-/// The reciprocal-throughput cost on this target of what lowerPow would emit
-/// for \p P (the guard's checks included), measured on that very IR, built
-/// in a scratch block and deleted again.
-llvm::InstructionCost loweringCost(const PowCall &P, const Plan &Pl,
-                                   const llvm::TargetTransformInfo &TTI);
+/// What lowerPow would emit for \p P (the guard's checks included) costs on
+/// this target, measured on that very IR, built in a scratch block and
+/// deleted again: the sum of reciprocal throughputs, and the longest chain
+/// of dependent latencies.
+struct LoweringCost {
+  double Throughput = 0, Latency = 0;
+};
+LoweringCost loweringCost(const PowCall &P, const Plan &Pl,
+                          const llvm::TargetTransformInfo &TTI);
 
 /// Replaces \p P's call as \p Pl says (splitting its block for a guard) and
 /// erases it, unless a guard keeps it on the cold path. A cold call \p InLoop

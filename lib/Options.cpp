@@ -4,6 +4,7 @@
 
 #include "llvm/ADT/StringSwitch.h"
 #include "llvm/Support/FormatVariadic.h"
+#include "llvm/Support/MemoryBuffer.h"
 
 #include <optional>
 
@@ -38,11 +39,24 @@ bool parseBudget(StringRef Text, double &Budget) {
   return true;
 }
 
+Expected<Scene> readScene(StringRef Path) {
+  auto Buffer = MemoryBuffer::getFile(Path, /*IsText=*/true);
+  if (!Buffer)
+    return createStringError(Buffer.getError(), "cannot read scene file '%s': %s",
+                             Path.str().c_str(), Buffer.getError().message().c_str());
+  std::string Error;
+  std::optional<Scene> Sc = parseScene((*Buffer)->getBuffer().str(), Error);
+  if (!Sc)
+    return createStringError(inconvertibleErrorCode(), "scene file '%s', %s",
+                             Path.str().c_str(), Error.c_str());
+  return *Sc;
+}
+
 static Error invalid(StringRef Param, StringRef Why) {
   return make_error<StringError>(
       formatv("invalid fastpow pass parameter '{0}': {1} (expected "
               "policy=guard|total|leave, variant={2}, max-abs-error=E, "
-              "max-rel-error=E, double, no-double, max-chain=N, "
+              "max-rel-error=E, scene=FILE, double, no-double, max-chain=N, "
               "opt-in-only, no-missed-remarks, no-cost-model)",
               Param, Why, rungNames())
           .str(),
@@ -71,6 +85,12 @@ Expected<FastpowOptions> parseFastpowOptions(StringRef Params) {
     } else if (Param.consume_front("max-abs-error=")) {
       if (!parseBudget(Param, Opts.MaxAbsError))
         return invalid(Param, "not an error bound in (0, 1]");
+    } else if (Param.consume_front("scene=")) {
+      Expected<Scene> Sc = readScene(Param);
+      if (!Sc)
+        return invalid(Param, toString(Sc.takeError()));
+      Opts.SceneFacts = *Sc;
+      Opts.ScenePath = Param.str();
     } else if (Param.consume_front("max-rel-error=")) {
       if (!parseBudget(Param, Opts.MaxRelError))
         return invalid(Param, "not an error bound in (0, 1]");

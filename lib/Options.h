@@ -5,6 +5,7 @@
 
 #include "fastpow/Chain.h"
 #include "fastpow/Rungs.h"
+#include "fastpow/Scene.h"
 
 #include "llvm/ADT/StringRef.h"
 #include "llvm/Support/Error.h"
@@ -41,6 +42,12 @@ struct FastpowOptions {
   bool OptInOnly = false;
   /// Leave a call where the replacement would cost more than the call.
   bool UseCostModel = true;
+  /// A scene file (fastpow/Scene.h): a promise about the calls whose
+  /// exponent is run-time or one of the scene's, which then take the
+  /// scene's base range and exponent range as facts.
+  std::optional<Scene> SceneFacts;
+  std::string ScenePath;
+
   bool hasBudget() const { return MaxAbsError > 0 || MaxRelError > 0; }
   /// Emit missed remarks (off for the early run in clang's pipeline, where
   /// the late run reports what is still left).
@@ -49,7 +56,7 @@ struct FastpowOptions {
 
 /// Parses the parameters of -passes='fastpow<...>':
 ///   policy=guard|total|leave; variant=RUNG; max-abs-error=E;
-///   max-rel-error=E; double / no-double;
+///   max-rel-error=E; scene=FILE; double / no-double;
 ///   max-chain=N; opt-in-only; no-missed-remarks; no-cost-model. Unknown or
 ///   malformed parameters are an error.
 llvm::Expected<FastpowOptions> parseFastpowOptions(llvm::StringRef Params);
@@ -58,6 +65,9 @@ llvm::StringRef policyName(MissingFactPolicy P);
 
 /// "paper|fmul|...": the rungs' names, for diagnostics and --help.
 std::string rungNames();
+
+/// Reads a scene file; an error names the file and the line.
+llvm::Expected<Scene> readScene(llvm::StringRef Path);
 
 /// An error budget in (0, 1]; false (and \p Budget unchanged) otherwise.
 bool parseBudget(llvm::StringRef Text, double &Budget);

@@ -48,10 +48,15 @@ struct Plan {
   bool GuardExponent = false; // 0 <= s < the rung's RuntimeLimit, run-time s
 
   SiteFacts Facts;
+  bool FromScene = false; // The scene file settled the base or exponent range.
 
   // The cost model (Strategy::Datapath and Total): reciprocal throughput of
   // the emitted code per call, and of the library call it replaces.
   double FastCost = 0, CallCost = 0;
+  // Outside loops, where a call's result is waited for: the longest chain
+  // of dependent latencies, against the library call's.
+  double FastLatency = 0, CallLatency = 0;
+  bool LatencyCosted = false;
 
   /// The fixed-point core (the paper's rung and double calls).
   const Core &core() const { return Wide ? WideCore : PaperCore; }

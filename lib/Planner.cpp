@@ -5,6 +5,8 @@
 #include "Compat.h"
 #include "Lowering.h"
 
+#include "fastpow/Scene.h"
+
 #include "llvm/ADT/StringExtras.h"
 #include "llvm/ADT/SmallString.h"
 #include "llvm/Support/Format.h"
@@ -128,7 +130,8 @@ SmallVector<RungId, NumRungs> candidateRungs(const FastpowOptions &Opts,
 /// the facts leave open, and which pieces do they settle. Under
 /// policy=total, what a guard would check goes to the branch-free form.
 Decision planWithRung(const PowCall &P, Plan Pl, FPRange Base,
-                      std::optional<double> S, RungId R, const FastpowOptions &Opts,
+                      std::optional<double> S, const Scene *Sc, RungId R,
+                      const FastpowOptions &Opts,
                       function_ref<Decision(const Plan &)> costedPlan) {
   Pl.Rung = R;
   const Rung &Row = Pl.row();
@@ -161,9 +164,13 @@ Decision planWithRung(const PowCall &P, Plan Pl, FPRange Base,
       return Decision::leave("ExponentNotConstant",
                              "the exponent is not a compile-time constant "
                              "(policy=leave)");
-    if (TotalAllowed)
+    // The scene's exponents settle the guard where they fit the rung.
+    double Limit = Pl.fixedPoint() ? PaperCore.ExponentLimit : Row.RuntimeLimit;
+    bool SceneFits = Sc && Sc->minExponent() >= 0 && Sc->maxExponent() < Limit &&
+                     !P.hasIntegerExponent();
+    if (TotalAllowed && !SceneFits)
       return costedPlan(planTotal(Pl, Base));
-    Pl.GuardExponent = true;
+    Pl.GuardExponent = !SceneFits;
   }
 
   // The base must be in [0, 1].
@@ -188,17 +195,23 @@ Decision planWithRung(const PowCall &P, Plan Pl, FPRange Base,
   // renormalization (-log2 of the raw bits is at least 126): the datapath
   // underflows to +0 for it as the full one does. (Zero would too, but its
   // case stays: it is what keeps -0 safe, see saturate.)
-  bool AtLeastOne = S && (Pl.fixedPoint() ? Pl.Fixed >= (1u << 16) : float(*S) >= 1.0f);
+  // (A scene's run-time exponents count when they are all >= 1.)
+  bool SceneAtLeastOne = !S && !Pl.GuardExponent && Sc && Sc->minExponent() >= 1;
+  bool AtLeastOne = SceneAtLeastOne ||
+                    (S && (Pl.fixedPoint() ? Pl.Fixed >= (1u << 16) : float(*S) >= 1.0f));
   SiteFacts &F = Pl.Facts;
   F.BaseMayBeSubnormal = Base.mayBeSubnormal() && !AtLeastOne;
   F.BaseMayBeZero = Base.mayBeZero();
   F.BaseMayBeOne = Base.mayBeOne();
-  F.ExponentMayBeZero = !S; // A positive constant is never 0 in the register.
+  // A positive constant is never 0 in the register; nor is a scene's.
+  F.ExponentMayBeZero = !S && !(Sc && !Pl.GuardExponent && Sc->minExponent() > 0);
   return costedPlan(Pl);
 }
 } // namespace
 
 double libmPowCost(const Type *Elt) { return Elt->isDoubleTy() ? 70 : 56; }
+
+double libmPowLatency(const Type *Elt) { return Elt->isDoubleTy() ? 70 : 55; }
 
 /// The cost model: the emitted code against the call it replaces. A call in
 /// a loop is costed per lane of the vector the loop vectorizer would use,
@@ -209,7 +222,8 @@ static Decision costed(const PowCall &P, Plan Pl, const TargetTransformInfo &TTI
   unsigned Lanes = 1;
   if (auto *VT = dyn_cast<FixedVectorType>(Ty))
     Lanes = VT->getNumElements();
-  Pl.FastCost = compat::costValue(loweringCost(P, Pl, TTI));
+  LoweringCost Cost = loweringCost(P, Pl, TTI);
+  Pl.FastCost = Cost.Throughput;
   Pl.CallCost = libmPowCost(Ty->getScalarType()) * Lanes;
   double Widening = 1;
   if (InLoop && Lanes == 1) {
@@ -222,6 +236,18 @@ static Decision costed(const PowCall &P, Plan Pl, const TargetTransformInfo &TTI
         "NotCheaper", "the replacement would cost " + std::to_string(int(Pl.FastCost)) +
                           " against the call's " + std::to_string(int(Pl.CallCost)) +
                           " (reciprocal throughput)");
+  // Outside loops the result is waited for: the dependent chain counts too
+  // (the polynomial rungs' is long; a library call's is about 55 cycles).
+  if (!InLoop) {
+    Pl.LatencyCosted = true;
+    Pl.FastLatency = Cost.Latency;
+    Pl.CallLatency = libmPowLatency(Ty->getScalarType());
+    if (Enforce && Pl.FastLatency >= Pl.CallLatency)
+      return Decision::leave("NotCheaper",
+                             "the replacement's dependent chain would take " +
+                                 std::to_string(int(Pl.FastLatency)) + " cycles against the call's " +
+                                 std::to_string(int(Pl.CallLatency)) + " (latency)");
+  }
   return Decision::take(Pl);
 }
 
@@ -294,6 +320,17 @@ Decision planPow(const PowCall &P, const TargetLibraryInfo &TLI,
   FPRange Base = computeFPRange(P.base(), SQ.getWithInstruction(P.Call));
   if (FMF.noNaNs()) // A NaN argument would make the call poison.
     Base.MayBeNaN = false;
+  // A scene file is the user's promise about its specular calls: those
+  // with a run-time exponent or one of the scene's.
+  const Scene *Sc = Opts.SceneFacts ? &*Opts.SceneFacts : nullptr;
+  if (Sc && (!S || Sc->hasExponent(*S))) {
+    Base.Lo = std::max(Base.Lo, Sc->BaseLo);
+    Base.Hi = std::min(Base.Hi, Sc->BaseHi);
+    Base.MayBeNaN = false;
+    Pl.FromScene = true;
+  } else {
+    Sc = nullptr;
+  }
 
   // The rungs the options allow, each planned and costed; the cheapest wins
   // (without a budget there is one: the named rung, or fmul).
@@ -303,7 +340,7 @@ Decision planPow(const PowCall &P, const TargetLibraryInfo &TLI,
     return Decision::leave("NoRungWithinBudget", NoRungWhy);
   std::optional<Decision> Best, FirstLeft;
   for (RungId R : Candidates) {
-    Decision D = planWithRung(P, Pl, Base, S, R, Opts, costedPlan);
+    Decision D = planWithRung(P, Pl, Base, S, Sc, R, Opts, costedPlan);
     if (D.MissedName) {
       if (!FirstLeft)
         FirstLeft = std::move(D);

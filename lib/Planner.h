@@ -24,6 +24,10 @@ Decision planPow(const PowCall &P, const llvm::TargetLibraryInfo &TLI,
 /// reciprocal-throughput units (see docs/DESIGN.md for the calibration).
 double libmPowCost(const llvm::Type *Elt);
 
+/// Its latency in cycles, where its result is waited for (glibc's powf
+/// measured 21 ns a call in a dependent chain at 2.6 GHz).
+double libmPowLatency(const llvm::Type *Elt);
+
 } // namespace fastpow
 
 #endif // FASTPOW_PLANNER_H

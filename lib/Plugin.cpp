@@ -92,6 +92,12 @@ struct CommandLine {
       cl::desc("Error budget: the cheapest rung whose relative error is at "
                "most E for every normal result")};
 
+  cl::opt<std::string> SceneFile{
+      "fast-specular-scene", cl::value_desc("FILE"),
+      cl::desc("A scene file (docs/SCENES.md): its base range and exponents are "
+               "taken as facts for the pow calls with a run-time exponent or "
+               "one of the scene's, which leaves out the checks they settle")};
+
   cl::opt<bool> CostModel{
       "fast-specular-cost-model", cl::init(true),
       cl::desc("Leave a call where the replacement would cost more than the "
@@ -146,6 +152,22 @@ static FastpowOptions pipelineOptions(bool Late) {
   if (CL.Variant.getNumOccurrences())
     Opts.Rung = CL.Variant.getValue();
   Opts.MaxAbsError = CL.MaxAbsError;
+  if (!CL.SceneFile.empty()) {
+    // A scene only removes checks: one that cannot be read is reported and
+    // ignored, which keeps every check.
+    static std::optional<Scene> Cached;
+    static bool Read = false;
+    if (!Read) {
+      Read = true;
+      Expected<Scene> Sc = readScene(CL.SceneFile);
+      if (Sc)
+        Cached = *Sc;
+      else
+        errs() << "fastpow: " << toString(Sc.takeError()) << "; ignoring it\n";
+    }
+    Opts.SceneFacts = Cached;
+    Opts.ScenePath = CL.SceneFile;
+  }
   Opts.MaxRelError = CL.MaxRelError;
   Opts.AllowDouble = CL.AllowDouble;
   Opts.UseCostModel = CL.CostModel;

@@ -310,11 +310,13 @@ inline constexpr PolyRung Poly4Rung{poly::Log4, 4, poly::Exp3, 4};
 inline constexpr PolyRung Poly5Rung{poly::Log5, 5, poly::Exp4, 5};
 inline constexpr PolyRung Poly6Rung{poly::Log6, 6, poly::Exp4, 5};
 
-/// C[0] + X * (C[1] + X * (...)), one multiply and one add a term (no FMA,
-/// so that every backend rounds alike).
+/// C[0] + X * (C[1] + X * (...)) by Horner's rule, one multiply and one add
+/// a term (no FMA, so that every backend rounds alike). (Pairing the terms
+/// in X^2 halves the dependent chain, but its rounding breaks monotonicity
+/// by an ulp next to the log's reduction boundary; this order keeps it.)
 template <class Ops>
-typename Ops::Real horner(Ops &O, typename Ops::Real X, const float *C,
-                          unsigned Terms) {
+typename Ops::Real polynomial(Ops &O, typename Ops::Real X, const float *C,
+                              unsigned Terms) {
   auto Acc = O.litReal(C[Terms - 1]);
   for (unsigned I = Terms - 1; I-- > 0;)
     Acc = O.faddConst(O.fmul(Acc, X), C[I]);
@@ -339,7 +341,7 @@ typename Ops::Real negLogPoly(Ops &O, typename Ops::Word Mag,
   auto K = O.ashr(O.sub(Normal, O.lit(poly::ReductionBits)), 23);
   auto MBits = O.sub(Normal, O.shl(K, 23));
   auto T = O.name(O.faddConst(O.bitsToReal(MBits), -1.0f), "fastpow.t");
-  auto P = horner(O, T, R.Log, R.LogTerms);
+  auto P = polynomial(O, T, R.Log, R.LogTerms);
   auto Log2M = O.fmul(P, T);
   auto IntPart = O.toReal(O.sub(ExtraLog, K));
   return O.name(O.fsub(IntPart, Log2M), "fastpow.neglog");
@@ -357,7 +359,7 @@ typename Ops::Word powOfNegLogPoly(Ops &O, typename Ops::Real NegLog,
   auto Clamped = O.maxReal(O.minReal(Product, 126.0f), 0.0f);
   auto N = O.name(O.truncToWord(Clamped), "fastpow.n");
   auto Y = O.fsub(Clamped, O.toReal(N)); // Exact.
-  auto Q = horner(O, Y, R.Exp, R.ExpTerms);
+  auto Q = polynomial(O, Y, R.Exp, R.ExpTerms);
   auto Bits = O.sub(O.realToBits(Q), O.shl(N, 23));
   auto Underflow = O.ult(O.lit(125), N);
   return O.select(Underflow, O.lit(0), Bits);

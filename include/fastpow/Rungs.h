@@ -51,17 +51,17 @@ inline constexpr Rung Rungs[] = {
      65536.0, 65536.0, 0.0197, Unbounded, nullptr},
     {RungId::Poly3, "poly3",
      "degree-3 log2 and degree-2 2^-y polynomials in float", Unbounded,
-     Unbounded, 3.7e-3, Unbounded, &Poly3Rung},
+     Unbounded, 3.2e-3, Unbounded, &Poly3Rung},
     {RungId::Poly4, "poly4",
      "degree-4 log2 and degree-3 2^-y polynomials in float", Unbounded,
-     Unbounded, 3.0e-4, Unbounded, &Poly4Rung},
+     Unbounded, 2.5e-4, Unbounded, &Poly4Rung},
     {RungId::Poly5, "poly5",
      "degree-5 log2 and degree-4 2^-y polynomials in float", Unbounded,
-     Unbounded, 3.0e-5, Unbounded, &Poly5Rung},
+     Unbounded, 2.4e-5, Unbounded, &Poly5Rung},
     {RungId::Poly6, "poly6",
      "degree-6 log2 and degree-4 2^-y polynomials in float: bounded relative "
      "error for every normal result",
-     Unbounded, Unbounded, 1.0e-5, 1.0e-3, &Poly6Rung},
+     Unbounded, Unbounded, 6.0e-6, 1.0e-3, &Poly6Rung},
 };
 
 constexpr unsigned NumRungs = sizeof(Rungs) / sizeof(Rungs[0]);

@@ -65,3 +65,8 @@ target_compile_definitions(fastpow-report PRIVATE
 llvm_config(fastpow-report USE_SHARED support)
 target_link_libraries(fastpow-report PRIVATE fastpow_runtime ${FASTPOW_SLEEF_LIBRARY} mvec m
                       Threads::Threads)
+
+if(FASTPOW_BUILD_TESTS)
+  add_test(NAME report-quick
+    COMMAND sh -c "$<TARGET_FILE:fastpow-report> --quick --out ${out}/quick > /dev/null && ${FASTPOW_PYTHON} ${dir}/check_report.py ${out}/quick")
+endif()

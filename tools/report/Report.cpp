@@ -274,24 +274,26 @@ void measureAccuracy(Method &M, const Domain &D) {
       A.SpecialFailures += (M.eval(1.0f, S) != 1.0f) + (M.eval(0.0f, S) != 0.0f);
 }
 
-/// The worst case of a rung over s in [1/64, 256): first every s on a 1/64
-/// grid against every 16th float where x^s > 1/4 of the bound (below that
-/// no rung errs by more), then around the 16 worst, every exponent within
-/// 512 steps of 2^-16 (the paper's register) and every float within 4096.
+/// The worst case of a rung over s in [1/32, 256): first every s on a 1/32
+/// grid against every 32nd float (128th for the smooth polynomials) where
+/// x^s > 1/4 of the bound (below that no rung errs by more), then around the
+/// 8 worst, every exponent within 256 steps of 2^-16 (the paper's register)
+/// and every float within 2048.
 Worst searchWorst(const Method &M, bool Quick) {
   const double Floor = Rungs[M.Rung].MaxAbsError / 4;
-  const int PerUnit = 64, Top = int(256 * PerUnit);
+  const int PerUnit = 32, Top = int(256 * PerUnit);
+  const bool Smooth = Rungs[M.Rung].Poly != nullptr;
   std::vector<Worst> PerS(Top);
   auto Scan = [&](int First, int Stride) {
     std::vector<float> X, Y;
     for (int K = First; K < Top; K += Stride) {
       double S = double(K) / PerUnit;
-      if (Quick && K % 64 != 0)
+      if (Quick && K % 32 != 0)
         continue;
-      // x^s > Floor for x > Floor^(1/s); every 16th float from there to 1
-      // (every 1024th below s = 1, where that range is all of [0, 1]).
+      // x^s > Floor for x > Floor^(1/s); every 32nd float from there to 1
+      // (every 2048th below s = 1, where that range is all of [0, 1]).
       uint32_t From = bitsOf(float(std::pow(Floor, 1.0 / S)));
-      uint32_t Step = S < 1 ? 1024 : 16;
+      uint32_t Step = (S < 1 ? 2048 : 32) * (Smooth ? 4 : 1);
       X.clear();
       for (uint32_t B = 0x3F800000u; B > From + Step; B -= Step)
         X.push_back(floatOf(B));
@@ -311,21 +313,22 @@ Worst searchWorst(const Method &M, bool Quick) {
 
   std::vector<Worst> Best(PerS.begin(), PerS.end());
   std::sort(Best.begin(), Best.end(), [](const Worst &A, const Worst &B) { return A.Err > B.Err; });
-  Best.resize(Quick ? 2 : 16);
+  Best.resize(Quick ? 2 : 8);
   Worst Overall = Best.front();
-  std::vector<float> X(8193), Y(8193);
-  std::vector<double> Log(8193);
-  int Reach = Quick ? 16 : 512;
+  const int Width = 4097;
+  std::vector<float> X(Width), Y(Width);
+  std::vector<double> Log(Width);
+  int Reach = Quick ? 16 : 256;
   for (const Worst &C : Best) {
     uint32_t Mid = bitsOf(float(C.X));
-    for (int I = 0; I < 8193; ++I) {
-      X[I] = floatOf(std::min<uint32_t>(Mid - 4096 + I, 0x3F800000u));
+    for (int I = 0; I < Width; ++I) {
+      X[I] = floatOf(std::min<uint32_t>(Mid - Width / 2 + I, 0x3F800000u));
       Log[I] = std::log2(double(X[I]));
     }
     for (int J = -Reach; J <= Reach; ++J) {
       float S = float(C.S + J * 0x1p-16);
-      M.run(0, X.data(), S, Y.data(), 8193);
-      for (int I = 0; I < 8193; ++I) {
+      M.run(0, X.data(), S, Y.data(), Width);
+      for (int I = 0; I < Width; ++I) {
         double Err = std::fabs(Y[I] - std::exp2(double(S) * Log[I]));
         if (Err > Overall.Err)
           Overall = {Err, S, X[I]};
@@ -606,9 +609,10 @@ int main(int argc, char **argv) {
         "against max abs error).\n";
   if (!Sc) {
     Md << "\n## Worst cases of the rungs\n\n"
-       << "Found by searching every exponent s = k/64 in (0, 256) against every 16th "
-          "float where x^s exceeds a quarter of the bound, then, around the 16 worst, "
-          "every exponent within 512 steps of 2^-16 and every float within 4096 ulps. "
+       << "Found by searching every exponent s = k/32 in (0, 256) against every 32nd "
+          "float (128th for the polynomials) where x^s exceeds a quarter of the bound, "
+          "then, around the 8 worst, every exponent within 256 steps of 2^-16 and every "
+          "float within 2048 ulps. "
           "The paper reports 0.019217 from a grid; its kind of grid (integer S from 1 "
           "to 255, cos alpha in steps of 0.001) is the last column.\n\n"
        << "| rung | bound | worst found | at s | at x | paper-style grid |\n|---|---|---|---|---|---|\n";

@@ -8,7 +8,7 @@ exactly log2 of their ratio (so the log is continuous, and stays monotone,
 where the exponent steps). 2^-y for y in [0, 1) is 1 - y / 2 + sum c_i
 (y^i - y), so that q(0) = 1 and q(1) = 1/2 exactly: continuous where the
 integer part of the product steps. Coefficients are rounded to float and
-the errors re-measured in float arithmetic (no FMA, Horner order).
+the errors re-measured in float arithmetic, evaluated as the datapath does.
 
 Run: /usr/bin/python3 tools/report/fit_polynomials.py   (needs python3-numpy)
 """
@@ -65,11 +65,13 @@ def fit_exp(deg):
     return np.concatenate([[f32(1), c1], c_rest])
 
 
-def horner_f32(c, x):
+def poly_f32(c, x):
+    """As Datapath.h's polynomial(): Horner's rule in float."""
+    x = x.astype(np.float32)
     acc = np.full_like(x, f32(c[-1]))
     for ci in reversed(c[:-1]):
-        acc = (acc * x).astype(np.float32) + f32(ci)
-    return acc.astype(np.float32)
+        acc = ((acc * x).astype(np.float32) + f32(ci)).astype(np.float32)
+    return acc
 
 
 def main():
@@ -78,12 +80,12 @@ def main():
         ce = [f32(v) for v in fit_exp(ed)]
         m = np.arange(LO_BITS, LO_BITS + (1 << 23), 97, dtype=np.uint32).view(np.float32)
         t = (m - f32(1)).astype(np.float32)
-        approx = (horner_f32(cl, t) * t).astype(np.float32).astype(np.float64)
+        approx = (poly_f32(cl, t) * t).astype(np.float32).astype(np.float64)
         true = np.log2(m.astype(np.float64))
         nz = true != 0
         rel_log = np.max(np.abs(approx[nz] - true[nz]) / np.abs(true[nz]))
         y = np.linspace(0, 1, 200001, endpoint=False).astype(np.float32)
-        q = horner_f32(ce, y).astype(np.float64)
+        q = poly_f32(ce, y).astype(np.float64)
         rel_exp = np.max(np.abs(q - 2.0 ** -y.astype(np.float64)) / 2.0 ** -y.astype(np.float64))
         print(f"poly log degree {ld}, exp degree {ed}: log rel {rel_log:.3g}, exp rel {rel_exp:.3g}")
         print("  log:", ", ".join(f"{float(v)!r}f" for v in cl))

@@ -1,0 +1,42 @@
+#!/usr/bin/python3
+"""Checks a fastpow-report run (the ctest 'report-quick'): every rung is in
+the report, passes the whole stiff and extreme suite, makes every exact case
+exact, stays within its own bound, and the plots exist."""
+import json
+import os
+import sys
+
+
+def main():
+    out = sys.argv[1]
+    with open(os.path.join(out, "report.json")) as f:
+        report = json.load(f)
+    problems = []
+    rungs = [m for m in report["methods"] if m["kind"] == "rung"]
+    if len(rungs) < 6:
+        problems.append(f"only {len(rungs)} rungs in the report")
+    for m in rungs:
+        if m["stiff_passed"] != m["stiff_total"] or m["stiff_total"] < 100:
+            problems.append(f"{m['name']}: stiff suite {m['stiff_passed']}/{m['stiff_total']}: "
+                            f"{m.get('stiff_failed')}")
+        if m["special_failures"]:
+            problems.append(f"{m['name']}: {m['special_failures']} exact cases wrong")
+        if m["max_abs"] > m["bound_abs"]:
+            problems.append(f"{m['name']}: max abs {m['max_abs']} above its bound {m['bound_abs']}")
+        if "worst_search" in m and m["worst_search"]["error"] > m["bound_abs"]:
+            problems.append(f"{m['name']}: the search found {m['worst_search']} above the bound")
+    if len(report["methods"]) - len(rungs) < 10:
+        problems.append("fewer than 10 peers")
+    for png in ("error_vs_time.png", "heatmap.png"):
+        path = os.path.join(out, png)
+        if not os.path.exists(path) or os.path.getsize(path) < 10000:
+            problems.append(f"{png} missing or empty")
+    for p in problems:
+        print("FAIL:", p)
+    print(f"report: {len(rungs)} rungs, {len(report['methods']) - len(rungs)} peers, "
+          f"{len(problems)} problems")
+    return 1 if problems else 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())
