@@ -350,13 +350,13 @@ typename Ops::Real negLogPoly(Ops &O, typename Ops::Word Mag,
 /// 2^-P for P = s * -log2(x) >= 0: n = trunc(P), 2^-(P - n) by the
 /// polynomial (in (1/2, 1], exactly 1 and 1/2 at the ends, so the result is
 /// continuous where n steps), n subtracted from its exponent field; 0 once
-/// n >= 126 (no normal encoding). P is clamped to [0, 126] first, which also
-/// takes NaN to 126.
+/// n >= 126 (no normal encoding). P is clamped to [0, 126] first, NaN to 0:
+/// the only NaN product is 0 * inf, at x = 1, whose power is 1.
 template <class Ops>
 typename Ops::Word powOfNegLogPoly(Ops &O, typename Ops::Real NegLog,
                                    typename Ops::Real S, const PolyRung &R) {
   auto Product = O.name(O.fmul(NegLog, S), "fastpow.product");
-  auto Clamped = O.maxReal(O.minReal(Product, 126.0f), 0.0f);
+  auto Clamped = O.minReal(O.maxReal(Product, 0.0f), 126.0f);
   auto N = O.name(O.truncToWord(Clamped), "fastpow.n");
   auto Y = O.fsub(Clamped, O.toReal(N)); // Exact.
   auto Q = polynomial(O, Y, R.Exp, R.ExpTerms);

@@ -44,7 +44,12 @@ CONFIGS = [
     ("o3", "-fast-specular -passes=default<O3>", "-passes=default<O3>"),
     ("total", "-passes=fastpow<policy=total;no-cost-model>", None),
     ("no-chain", "-passes=fastpow<max-chain=0;no-cost-model>", None),
+    # An error budget: the cheapest rung within 1e-4 (poly5), every call in
+    # scope (exponents below 1 too), held to that rung's bound.
+    ("budget", "-passes=fastpow<max-abs-error=1e-4;no-cost-model>", None),
 ]
+# The bound each configuration promises in the domain (default: BOUND).
+CONFIG_BOUNDS = {"budget": 2.4e-5}
 
 SPECIAL_BASES = [0.0, -0.0, 1e-45, 1.1754942e-38, 1.1754944e-38, 2.0 ** -133,
                  1 - 2.0 ** -24, 1 - 2.0 ** -12, 1.0, 1 + 2.0 ** -23, 0.5, 0.25,
@@ -373,7 +378,8 @@ def special(v):
     return v == 0 or abs(v) == 1 or math.isinf(v) or math.isnan(v)
 
 
-def acceptable(meta, x_bits, s_bits, base_bits, orig_bits, new_bits, reassociated, total=False):
+def acceptable(meta, x_bits, s_bits, base_bits, orig_bits, new_bits, reassociated, total=False,
+               bound=BOUND):
     """None if the transformed result is allowed, else why not. With
     \p reassociated, LLVM itself may have rewritten the base before the pass
     saw it (powi(x * x, n) to powi(x, 2n) under reassoc, the sign of an even
@@ -413,13 +419,13 @@ def acceptable(meta, x_bits, s_bits, base_bits, orig_bits, new_bits, reassociate
     if integer and int(s) % 2 == 0:
         b = abs(b)  # An even power drops the sign (InstCombine: powi(-x, 2k)).
     in_domain = (not math.isnan(b)) and 0 <= b <= 1 and not math.isnan(s) and s >= 0
-    if reassociated and (fast or "reassoc" in flags) and abs(o) <= 1 and abs(n - o) <= BOUND:
+    if reassociated and (fast or "reassoc" in flags) and abs(o) <= 1 and abs(n - o) <= bound:
         return None
     if in_domain:
         err = abs(n - o) if not (math.isinf(o) or math.isnan(n)) else math.inf
-        if err <= BOUND:
+        if err <= bound:
             return None
-        return f"error {err:.6f} above {BOUND}"
+        return f"error {err:.6g} above {bound}"
     if total:
         # Exact on IEEE special inputs (but for signaling NaNs, which LLVM
         # treats as quiet: pow(1, sNaN) = pow(sNaN, 0) = 1, documented);
@@ -486,7 +492,8 @@ def main():
                     inputs += 1
                     why = acceptable(metas[i], int(key[1], 16), int(s_hex, 16), base_bits, orig_bits,
                                      transformed[key][1], reassociated=baseline is not None,
-                                     total=name == "total")
+                                     total=name == "total",
+                                     bound=CONFIG_BOUNDS.get(name, BOUND))
                     if why:
                         failures.append(f"module {m} fn {i} ({name}, {metas[i]['form']}, "
                                         f"flags '{' '.join(metas[i]['flags'])}'): x={key[1]} "

@@ -70,10 +70,13 @@ TEST_P(Ladder, PolynomialsHoldForAnyExponent) {
     GTEST_SKIP() << "the segment rungs stop at 65536";
   for (float S : {1e5f, 1e7f, 3e38f, INFINITY}) {
     double Worst = 0;
-    for (uint32_t B = 0x3F000000u; B <= 0x3F800000u; B += 7) {
-      float X = stiff::floatOfBits(B);
+    auto Check = [&](float X) {
       Worst = std::max(Worst, std::fabs(eval(X, S) - std::pow(double(X), double(S))));
-    }
+    };
+    for (uint32_t B = 0x3F000000u; B < 0x3F800000u; B += 7)
+      Check(stiff::floatOfBits(B));
+    Check(1.0f); // pow(1, inf) = 1: the product 0 * inf is NaN.
+    Check(0.0f);
     EXPECT_LE(Worst, row().MaxAbsError) << "s = " << S;
   }
 }

@@ -277,8 +277,8 @@ void measureAccuracy(Method &M, const Domain &D) {
 /// The worst case of a rung over s in [1/32, 256): first every s on a 1/32
 /// grid against every 32nd float (128th for the smooth polynomials) where
 /// x^s > 1/4 of the bound (below that no rung errs by more), then around the
-/// 8 worst, every exponent within 256 steps of 2^-16 (the paper's register)
-/// and every float within 2048.
+/// 16 worst, every exponent within 512 steps of 2^-16 (the paper's
+/// register) and every float within 4096.
 Worst searchWorst(const Method &M, bool Quick) {
   const double Floor = Rungs[M.Rung].MaxAbsError / 4;
   const int PerUnit = 32, Top = int(256 * PerUnit);
@@ -313,12 +313,12 @@ Worst searchWorst(const Method &M, bool Quick) {
 
   std::vector<Worst> Best(PerS.begin(), PerS.end());
   std::sort(Best.begin(), Best.end(), [](const Worst &A, const Worst &B) { return A.Err > B.Err; });
-  Best.resize(Quick ? 2 : 8);
+  Best.resize(Quick ? 2 : 16);
   Worst Overall = Best.front();
-  const int Width = 4097;
+  const int Width = 8193;
   std::vector<float> X(Width), Y(Width);
   std::vector<double> Log(Width);
-  int Reach = Quick ? 16 : 256;
+  int Reach = Quick ? 16 : 512;
   for (const Worst &C : Best) {
     uint32_t Mid = bitsOf(float(C.X));
     for (int I = 0; I < Width; ++I) {
@@ -460,6 +460,16 @@ std::vector<const Method *> paretoFront(const std::vector<Method> &Ms) {
   return Front;
 }
 
+/// The CPU's model name (Linux), for the plots' title.
+std::string cpuName() {
+  std::ifstream In("/proc/cpuinfo");
+  std::string Line;
+  while (std::getline(In, Line))
+    if (Line.rfind("model name", 0) == 0 && Line.find(':') != std::string::npos)
+      return Line.substr(Line.find(':') + 2);
+  return "unknown CPU";
+}
+
 std::string fmt(const char *F, double V) {
   char Buf[64];
   std::snprintf(Buf, sizeof Buf, F, V);
@@ -527,7 +537,7 @@ int main(int argc, char **argv) {
 
   // JSON (plot.py reads it), CSV and Markdown.
   Json J;
-  J["machine"] = "see README: ratios to glibc powf in the same run";
+  J["machine"] = cpuName() + "; times are medians over rounds of the same run";
   J["time_key"] = "vec_native";
   J["domain"] = D.Description;
   for (const Method &M : Ms) {
@@ -581,7 +591,7 @@ int main(int argc, char **argv) {
 
   std::ostringstream Md;
   Md << "# Fastpow: error against run time\n\n"
-     << "Domain: " << D.Description << ". Errors against double-precision pow; "
+     << "Machine: " << cpuName() << ". Domain: " << D.Description << ". Errors against double-precision pow; "
      << "max rel for results above 1e-3; max step between adjacent floats in the top "
      << "2^-12 of the base range. Times in ns per element (ratio to glibc powf in "
      << "the same run, higher is faster): scalar throughput and latency without "
@@ -611,8 +621,8 @@ int main(int argc, char **argv) {
     Md << "\n## Worst cases of the rungs\n\n"
        << "Found by searching every exponent s = k/32 in (0, 256) against every 32nd "
           "float (128th for the polynomials) where x^s exceeds a quarter of the bound, "
-          "then, around the 8 worst, every exponent within 256 steps of 2^-16 and every "
-          "float within 2048 ulps. "
+          "then, around the 16 worst, every exponent within 512 steps of 2^-16 and every "
+          "float within 4096 ulps. "
           "The paper reports 0.019217 from a grid; its kind of grid (integer S from 1 "
           "to 255, cos alpha in steps of 0.001) is the last column.\n\n"
        << "| rung | bound | worst found | at s | at x | paper-style grid |\n|---|---|---|---|---|---|\n";

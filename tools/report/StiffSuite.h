@@ -64,6 +64,8 @@ inline std::vector<float> stiffExponents(double Limit) {
   for (float V : {0x1p-16f, 1.0f, 2.0f, 255.99998f, 256.0f, 65535.0f, 24.6f, 4.2052f})
     if (V < Limit)
       S.push_back(V);
+  if (std::isinf(Limit)) // Any s at all: infinity too.
+    S.push_back(INFINITY);
   return S;
 }
 
