@@ -1,5 +1,5 @@
 cmake_minimum_required(VERSION 3.20)
-project(Fastpow LANGUAGES C CXX)
+project(Fastpow VERSION 0.9.0 LANGUAGES C CXX)
 
 if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
   set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
@@ -61,3 +61,21 @@ add_subdirectory(tools)
 if(FASTPOW_BUILD_TESTS)
   add_subdirectory(test)
 endif()
+
+# cmake --install: the plugin, the headers, the runtime and a package file,
+# so that a project can find_package(Fastpow) and fastpow_enable(target).
+include(GNUInstallDirs)
+include(CMakePackageConfigHelpers)
+set(FASTPOW_INSTALL_CMAKEDIR ${CMAKE_INSTALL_LIBDIR}/cmake/Fastpow)
+set(FASTPOW_INSTALL_PLUGIN ${CMAKE_INSTALL_LIBDIR}/fastpow/libFastpow.so)
+install(TARGETS Fastpow LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}/fastpow)
+install(TARGETS fastpow_runtime EXPORT FastpowTargets ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR})
+install(DIRECTORY include/fastpow DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
+install(EXPORT FastpowTargets NAMESPACE Fastpow:: DESTINATION ${FASTPOW_INSTALL_CMAKEDIR})
+configure_package_config_file(cmake/FastpowConfig.cmake.in
+  ${CMAKE_BINARY_DIR}/FastpowConfig.cmake
+  INSTALL_DESTINATION ${FASTPOW_INSTALL_CMAKEDIR} PATH_VARS FASTPOW_INSTALL_PLUGIN)
+write_basic_package_version_file(${CMAKE_BINARY_DIR}/FastpowConfigVersion.cmake
+  COMPATIBILITY SameMinorVersion)
+install(FILES ${CMAKE_BINARY_DIR}/FastpowConfig.cmake ${CMAKE_BINARY_DIR}/FastpowConfigVersion.cmake
+  DESTINATION ${FASTPOW_INSTALL_CMAKEDIR})

@@ -12,6 +12,8 @@
 
 #include "llvm/ADT/SmallString.h"
 #include "llvm/ADT/StringExtras.h"
+#include "llvm/ADT/StringMap.h"
+#include "llvm/IR/DebugInfoMetadata.h"
 #include "llvm/Analysis/AssumptionCache.h"
 #include "llvm/Analysis/LoopInfo.h"
 #include "llvm/Analysis/OptimizationRemarkEmitter.h"
@@ -23,7 +25,9 @@
 
 #include <cmath>
 
+#include <memory>
 #include <string>
+#include <vector>
 
 using namespace llvm;
 
@@ -119,10 +123,37 @@ SmallVector<StringRef, 8> leftOut(const Plan &Pl) {
   return Pieces;
 }
 
-void reportTransformed(OptimizationRemarkEmitter &ORE, const PowCall &P,
-                       const Plan &Pl, bool InLoop) {
-  ORE.emit([&] {
-    OptimizationRemark R(DEBUG_TYPE, "Transformed", P.Call);
+/// Headers of the system and the compiler (libstdc++'s cmath, clang's own):
+/// a remark there says nothing about the user's code.
+bool isSystemHeader(const DIFile *File) {
+  if (!File)
+    return false;
+  SmallString<128> Path = File->getFilename();
+  if (!Path.starts_with("/")) {
+    Path = File->getDirectory();
+    Path += "/";
+    Path += File->getFilename();
+  }
+  StringRef P = Path;
+  return P.starts_with("/usr/include/") || P.starts_with("/usr/lib/") ||
+         P.starts_with("/usr/local/include/");
+}
+
+/// Where a remark about \p I goes: its own location, or where it was
+/// inlined from, outward, until one lies in the user's code (std::pow's
+/// call, not the wrapper in cmath that made the call).
+DiagnosticLocation userLocation(const Instruction *I) {
+  const DILocation *L = I->getDebugLoc().get();
+  for (const DILocation *Outer = L; Outer; Outer = Outer->getInlinedAt())
+    if (!isSystemHeader(Outer->getFile()))
+      return DiagnosticLocation(DebugLoc(Outer));
+  return DiagnosticLocation(DebugLoc(L));
+}
+
+OptimizationRemark transformedRemark(const PowCall &P, const Plan &Pl, bool InLoop) {
+  {
+    OptimizationRemark R(DEBUG_TYPE, "Transformed", userLocation(P.Call),
+                         P.Call->getParent());
     R << "replaced '" << ore::NV("Callee", P.Name) << "' (lowering "
       << ore::NV("Lowering", loweringName(Pl)) << ", "
       << ore::NV("ExponentKind", exponentText(Pl));
@@ -153,8 +184,48 @@ void reportTransformed(OptimizationRemarkEmitter &ORE, const PowCall &P,
       R << ", latency " << ore::NV("Latency", unsigned(Pl.FastLatency)) << " against "
         << ore::NV("CallLatency", unsigned(Pl.CallLatency));
     return R;
-  });
+  }
 }
+
+/// The remarks of one function, emitted once per source call: inlined
+/// copies of a call with the same decision give one remark that counts them.
+class RemarkQueue {
+public:
+  explicit RemarkQueue(OptimizationRemarkEmitter &ORE) : ORE(ORE) {}
+
+  /// \p Call tells apart calls without a location, which never merge.
+  template <class RemarkT> void add(RemarkT R, const CallInst *Call) {
+    if (!ORE.enabled())
+      return;
+    const DiagnosticLocation &L = R.getLocation();
+    std::string Key = "call " + std::to_string(reinterpret_cast<uintptr_t>(Call));
+    if (L.isValid())
+      Key = std::string(L.getRelativePath()) + ":" + std::to_string(L.getLine()) + ":" +
+            std::to_string(L.getColumn());
+    Key += "|" + R.getRemarkName().str() + "|" + R.getMsg();
+    auto [It, New] = Index.try_emplace(Key, Remarks.size());
+    if (New)
+      Remarks.push_back({std::make_unique<RemarkT>(std::move(R)), 0});
+    ++Remarks[It->second].Copies;
+  }
+
+  void emit() {
+    for (Pending &P : Remarks) {
+      if (P.Copies > 1)
+        *P.Remark << " (" << ore::NV("Copies", P.Copies) << " inlined copies of one source call)";
+      ORE.emit(*P.Remark);
+    }
+  }
+
+private:
+  struct Pending {
+    std::unique_ptr<DiagnosticInfoOptimizationBase> Remark;
+    unsigned Copies;
+  };
+  OptimizationRemarkEmitter &ORE;
+  std::vector<Pending> Remarks;
+  StringMap<size_t> Index;
+};
 
 bool enabledFor(const Function &F, const FastpowOptions &Opts) {
   OptIn Annotated = functionOptIn(F);
@@ -192,22 +263,26 @@ PreservedAnalyses FastpowPass::run(Function &F, FunctionAnalysisManager &FAM) {
     bool InLoop; // Read before any guard splits a block (LoopInfo goes stale).
   };
   SmallVector<Lowering, 8> Lowerings;
+  RemarkQueue Remarks(ORE);
   auto &TTI = FAM.getResult<TargetIRAnalysis>(F);
   for (const PowCall &P : Calls) {
     bool InLoop = LI.getLoopFor(P.Call->getParent()) != nullptr;
     Decision D = planPow(P, TLI, TTI, SQ, Opts, InLoop);
     if (D.MissedName) {
-      if (Opts.ReportMissed)
-        ORE.emit([&] {
-          return OptimizationRemarkMissed(DEBUG_TYPE, D.MissedName, P.Call)
-                 << "left '" << ore::NV("Callee", P.Name) << "' alone: "
-                 << ore::NV("Reason", D.Reason);
-        });
+      if (Opts.ReportMissed) {
+        OptimizationRemarkMissed R(DEBUG_TYPE, D.MissedName, userLocation(P.Call),
+                                   P.Call->getParent());
+        R << "left '" << ore::NV("Callee", P.Name) << "' alone: "
+          << ore::NV("Reason", D.Reason);
+        Remarks.add(std::move(R), P.Call);
+      }
       continue;
     }
-    reportTransformed(ORE, P, D.P, InLoop);
+    if (ORE.enabled())
+      Remarks.add(transformedRemark(P, D.P, InLoop), P.Call);
     Lowerings.push_back({P, D.P, InLoop});
   }
+  Remarks.emit();
 
   bool ChangedCFG = false;
   for (const Lowering &L : Lowerings) {

@@ -410,7 +410,7 @@ def acceptable(meta, x_bits, s_bits, base_bits, orig_bits, new_bits, reassociate
         return None
     if o == 0 and n == 0:
         return None  # -0 versus +0 (documented: a base of -0 gives +0).
-    integer = s == math.floor(s) and 1 <= s < 2 ** 32
+    integer = math.isfinite(s) and s == math.floor(s) and 1 <= s < 2 ** 32
     if integer:  # A multiply chain: within n ulps, any base.
         if math.isinf(o) or abs(o) > 1e38 or abs(o) < 1e-37:
             return None  # Overflow and underflow edges round differently.

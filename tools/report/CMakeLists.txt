@@ -69,4 +69,9 @@ target_link_libraries(fastpow-report PRIVATE fastpow_runtime ${FASTPOW_SLEEF_LIB
 if(FASTPOW_BUILD_TESTS)
   add_test(NAME report-quick
     COMMAND sh -c "$<TARGET_FILE:fastpow-report> --quick --out ${out}/quick > /dev/null && ${FASTPOW_PYTHON} ${dir}/check_report.py ${out}/quick")
+  # A scene restricts every metric to its exponents and bases; a bad one is
+  # an error naming the line.
+  add_test(NAME report-scene
+    COMMAND sh ${dir}/test_scene.sh $<TARGET_FILE:fastpow-report> ${dir}/scenes/materials.scene
+            ${CMAKE_SOURCE_DIR}/test/lit/Transforms/Inputs/bad.scene ${out})
 endif()

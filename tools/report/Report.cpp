@@ -276,9 +276,12 @@ void measureAccuracy(Method &M, const Domain &D) {
 
 /// The worst case of a rung over s in [1/32, 256): first every s on a 1/32
 /// grid against every 32nd float (128th for the smooth polynomials) where
-/// x^s > 1/4 of the bound (below that no rung errs by more), then around the
-/// 16 worst, every exponent within 512 steps of 2^-16 (the paper's
-/// register) and every float within 4096.
+/// x^s > 1/4 of the bound (below that no rung errs by more); then around the
+/// 16 worst, the exponents between grid points in steps of 2^-14 against
+/// every 4th float within 4096; then climbing from the best along the ridge
+/// the worst x follows as s changes, while it rises; last, around the best,
+/// every 8.16 exponent (steps of 2^-16) within 64 against every float
+/// within 4096.
 Worst searchWorst(const Method &M, bool Quick) {
   const double Floor = Rungs[M.Rung].MaxAbsError / 4;
   const int PerUnit = 32, Top = int(256 * PerUnit);
@@ -315,26 +318,46 @@ Worst searchWorst(const Method &M, bool Quick) {
   std::sort(Best.begin(), Best.end(), [](const Worst &A, const Worst &B) { return A.Err > B.Err; });
   Best.resize(Quick ? 2 : 16);
   Worst Overall = Best.front();
-  const int Width = 8193;
-  std::vector<float> X(Width), Y(Width);
-  std::vector<double> Log(Width);
-  int Reach = Quick ? 16 : 512;
-  for (const Worst &C : Best) {
+  // Around (S, X): exponents S + j * SStep for |j| <= Reach, and every
+  // XStride-th float within 4096 of X.
+  auto Refine = [&](const Worst &C, double SStep, int Reach, int XStride) {
+    const int Width = 8192 / XStride + 1;
+    std::vector<float> X(Width), Y(Width);
+    std::vector<double> Log(Width);
     uint32_t Mid = bitsOf(float(C.X));
     for (int I = 0; I < Width; ++I) {
-      X[I] = floatOf(std::min<uint32_t>(Mid - Width / 2 + I, 0x3F800000u));
+      X[I] = floatOf(std::min<uint32_t>(Mid - 4096 + uint32_t(I * XStride), 0x3F800000u));
       Log[I] = std::log2(double(X[I]));
     }
+    Worst W = C;
     for (int J = -Reach; J <= Reach; ++J) {
-      float S = float(C.S + J * 0x1p-16);
+      float S = float(C.S + J * SStep);
       M.run(0, X.data(), S, Y.data(), Width);
       for (int I = 0; I < Width; ++I) {
         double Err = std::fabs(Y[I] - std::exp2(double(S) * Log[I]));
-        if (Err > Overall.Err)
-          Overall = {Err, S, X[I]};
+        if (Err > W.Err)
+          W = {Err, S, X[I]};
       }
     }
+    return W;
+  };
+  // Between the grid's exponents (1/32 apart) at 2^-14, every 4th float;
+  // then around the best, every 8.16 exponent and every float.
+  for (const Worst &C : Best) {
+    Worst W = Refine(C, 0x1p-14, Quick ? 16 : 512, 4);
+    if (W.Err > Overall.Err)
+      Overall = W;
   }
+  // The worst x moves with s along a ridge: climb it while it rises.
+  for (int Step = 0; Step < (Quick ? 1 : 12); ++Step) {
+    Worst W = Refine(Overall, 0x1p-14, 64, 4);
+    if (W.Err <= Overall.Err)
+      break;
+    Overall = W;
+  }
+  Worst Final = Refine(Overall, 0x1p-16, Quick ? 8 : 64, 1);
+  if (Final.Err > Overall.Err)
+    Overall = Final;
   return Overall;
 }
 
@@ -621,8 +644,10 @@ int main(int argc, char **argv) {
     Md << "\n## Worst cases of the rungs\n\n"
        << "Found by searching every exponent s = k/32 in (0, 256) against every 32nd "
           "float (128th for the polynomials) where x^s exceeds a quarter of the bound, "
-          "then, around the 16 worst, every exponent within 512 steps of 2^-16 and every "
-          "float within 4096 ulps. "
+          "then, around the 16 worst, the exponents between grid points in steps of 2^-14 "
+          "against every 4th float within 4096 ulps, then climbing from the best along "
+          "the ridge the worst x follows while it rises, then around the best every "
+          "8.16 exponent within 64 steps and every float within 4096 ulps. "
           "The paper reports 0.019217 from a grid; its kind of grid (integer S from 1 "
           "to 255, cos alpha in steps of 0.001) is the last column.\n\n"
        << "| rung | bound | worst found | at s | at x | paper-style grid |\n|---|---|---|---|---|---|\n";

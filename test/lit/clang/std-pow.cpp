@@ -10,13 +10,15 @@ struct Material {
   float Kd, Shininess;
 };
 
-// The remark points into the wrapper (the call's own, inlined location).
-// CHECK: cmath:{{[0-9]+}}:{{[0-9]+}}: remark: replaced 'powf' (lowering guarded-inline-fmul, exponent 47.3, max abs error 0.0197; guarded by x <= 1; the original call otherwise
+// The remark points at the user's std::pow call, not into libstdc++'s
+// wrapper (the call's own, inlined location).
+// CHECK-NOT: cmath:{{[0-9]+}}:{{[0-9]+}}: remark
+// CHECK: std-pow.cpp:[[@LINE+2]]:{{[0-9]+}}: remark: replaced 'powf' (lowering guarded-inline-fmul, exponent 47.3, max abs error 0.0197; guarded by x <= 1; the original call otherwise
 float specular(float d) {
   return std::pow(std::max(0.f, d), 47.3f);
 }
 
-// CHECK: cmath:{{[0-9]+}}:{{[0-9]+}}: remark: replaced 'powf' (lowering guarded-inline-fmul, run-time exponent, multiplied in float, max abs error 0.0197; guarded by x <= 1, 0 <= s < 65536; the original call otherwise)
+// CHECK: std-pow.cpp:[[@LINE+2]]:{{[0-9]+}}: remark: replaced 'powf' (lowering guarded-inline-fmul, run-time exponent, multiplied in float, max abs error 0.0197; guarded by x <= 1, 0 <= s < 65536; the original call otherwise)
 float material(const Material &M, float d) {
   return std::pow(std::max(0.f, d), M.Shininess);
 }
@@ -25,4 +27,13 @@ float material(const Material &M, float d) {
 // FASTMATH: remark: replaced 'llvm.pow.f32' (lowering guarded-inline-fmul, exponent 47.3
 float specular_fast(float d) {
   return std::pow(std::max(0.f, d), 47.3f);
+}
+
+// One source call inlined three times into one function gives one remark
+// that counts the copies.
+static inline float highlight(float d) { return std::pow(std::max(0.f, d), 31.5f); }
+// CHECK: std-pow.cpp:[[@LINE-1]]:{{[0-9]+}}: remark: replaced 'powf' (lowering guarded-inline-fmul, exponent 31.5, {{.*}} (3 inlined copies of one source call)
+// CHECK-NOT: exponent 31.5
+float three_lights(float a, float b, float c) {
+  return highlight(a) + highlight(b) + highlight(c);
 }
