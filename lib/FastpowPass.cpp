@@ -178,7 +178,8 @@ OptimizationRemark transformedRemark(const PowCall &P, const Plan &Pl, bool InLo
            "checks each vector once and calls '"
         << P.Name << "' only for the lanes outside the domain";
     if (Pl.How == Strategy::Datapath || Pl.How == Strategy::Total)
-      R << ". Cost " << ore::NV("Cost", unsigned(Pl.FastCost)) << " against the call's "
+      R << ". " << ore::NV("Instructions", Pl.Instructions) << " instructions; cost "
+        << ore::NV("Cost", unsigned(Pl.FastCost)) << " against the call's "
         << ore::NV("CallCost", unsigned(Pl.CallCost));
     if (Pl.LatencyCosted)
       R << ", latency " << ore::NV("Latency", unsigned(Pl.FastLatency)) << " against "

@@ -228,6 +228,7 @@ LoweringCost loweringCost(const PowCall &P, const Plan &Pl,
         Start + compat::costValue(TTI.getInstructionCost(&I, TargetTransformInfo::TCK_Latency));
     Ready[&I] = Done;
     Cost.Latency = std::max(Cost.Latency, Done);
+    ++Cost.Instructions;
   }
   for (Instruction &I : *Scratch)
     I.dropAllReferences();

@@ -21,6 +21,7 @@ uint32_t exponentToFixed(const llvm::APFloat &S, uint32_t FixedMax);
 /// of dependent latencies.
 struct LoweringCost {
   double Throughput = 0, Latency = 0;
+  unsigned Instructions = 0;
 };
 LoweringCost loweringCost(const PowCall &P, const Plan &Pl,
                           const llvm::TargetTransformInfo &TTI);

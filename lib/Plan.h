@@ -53,6 +53,7 @@ struct Plan {
   // The cost model (Strategy::Datapath and Total): reciprocal throughput of
   // the emitted code per call, and of the library call it replaces.
   double FastCost = 0, CallCost = 0;
+  unsigned Instructions = 0; // IR instructions of the sequence and its guard.
   // Outside loops, where a call's result is waited for: the longest chain
   // of dependent latencies, against the library call's.
   double FastLatency = 0, CallLatency = 0;

@@ -224,6 +224,7 @@ static Decision costed(const PowCall &P, Plan Pl, const TargetTransformInfo &TTI
     Lanes = VT->getNumElements();
   LoweringCost Cost = loweringCost(P, Pl, TTI);
   Pl.FastCost = Cost.Throughput;
+  Pl.Instructions = Cost.Instructions;
   Pl.CallCost = libmPowCost(Ty->getScalarType()) * Lanes;
   double Widening = 1;
   if (InLoop && Lanes == 1) {

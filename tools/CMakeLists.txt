@@ -15,6 +15,7 @@ set(FASTPOW_HAVE_COMPILE_KERNEL ON PARENT_SCOPE)
 
 add_subdirectory(demo)
 add_subdirectory(accuracy)
+add_subdirectory(render)
 if(FASTPOW_BUILD_BENCHMARKS)
   add_subdirectory(bench)
   add_subdirectory(report)

@@ -22,7 +22,7 @@ define float @straight_line(float %x, float %s) {
 }
 
 ; The clamped constant case costs less than the call even in scalar code.
-; REMARK: remark: <unknown>:0:0: replaced 'powf' (lowering inline-fmul, exponent 6.35, {{.*}}). Cost {{[1-4][0-9]}} against the call's 56
+; REMARK: remark: <unknown>:0:0: replaced 'powf' (lowering inline-fmul, exponent 6.35, {{.*}}). {{[0-9]+}} instructions; cost {{[1-4][0-9]}} against the call's 56
 ; CHECK-LABEL: @clamped(
 ; CHECK-NOT:   call float @powf
 define float @clamped(float %x) {
@@ -32,7 +32,7 @@ define float @clamped(float %x) {
   ret float %r
 }
 
-; REMARK: remark: <unknown>:0:0: replaced 'powf' (lowering total-branch-free, exponent 6.35, max abs error 0.0197). Cost {{[0-9]+}} against the call's 56
+; REMARK: remark: <unknown>:0:0: replaced 'powf' (lowering total-branch-free, exponent 6.35, max abs error 0.0197). {{[0-9]+}} instructions; cost {{[0-9]+}} against the call's 56
 ; CHECK-LABEL: @in_loop(
 ; CHECK-NOT:   call float @powf
 define void @in_loop(ptr noalias %out, ptr noalias %in, i64 %n) {

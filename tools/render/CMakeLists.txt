@@ -1,0 +1,50 @@
+# fastpow-render: shade.c compiled plainly and with the plugin (the fast
+# build once in general and once per bundled scene, specialized to it by
+# -fast-specular-scene), linked into one program that renders both ways.
+find_package(PNG)
+if(NOT PNG_FOUND)
+  message(STATUS "Fastpow: no renderer (needs libpng-dev)")
+  return()
+endif()
+set(dir ${CMAKE_CURRENT_SOURCE_DIR})
+set(out ${CMAKE_CURRENT_BINARY_DIR})
+list(JOIN FASTPOW_CLANG_PLUGIN_FLAGS " " FASTPOW_CLANG_PLUGIN_FLAGS_STR)
+set(flags -O2 -I${dir})
+set(objs)
+fastpow_compile_kernel(OUTPUT ${out}/shade_libm.o SOURCE ${dir}/shade.c PREFIX libm
+  FLAGS ${flags} DEPENDS ${dir}/scene_abi.h)
+fastpow_compile_kernel(OUTPUT ${out}/shade_fast.o SOURCE ${dir}/shade.c PREFIX fast
+  FLAGS ${flags} -mllvm -fast-specular DEPENDS ${dir}/scene_abi.h)
+list(APPEND objs ${out}/shade_libm.o ${out}/shade_fast.o)
+set(scenes_inc "")
+foreach(scene ball-s10 ball-s60 materials)
+  string(REPLACE "-" "_" id ${scene})
+  set(file ${dir}/scenes/${scene}.scene)
+  set(scene_flags ${flags} -mllvm -fast-specular -mllvm -fast-specular-scene=${file})
+  fastpow_compile_kernel(OUTPUT ${out}/shade_${id}.o SOURCE ${dir}/shade.c PREFIX fast_${id}
+    FLAGS ${scene_flags} DEPENDS ${dir}/scene_abi.h ${file})
+  # The same compile's remarks: what each call site emits for this scene.
+  list(JOIN scene_flags " " scene_flags_str)
+  add_custom_command(OUTPUT ${out}/remarks_${id}.txt
+    COMMAND ${CMAKE_COMMAND} -E env ${FASTPOW_TOOL_ENV} sh -c "${FASTPOW_CLANG} ${FASTPOW_CLANG_PLUGIN_FLAGS_STR} ${scene_flags_str} '-DKERNEL(n)=n' -Rpass=fastpow -S -o /dev/null ${dir}/shade.c 2> ${out}/remarks_${id}.txt"
+    DEPENDS ${dir}/shade.c ${dir}/scene_abi.h ${file} Fastpow VERBATIM)
+  list(APPEND objs ${out}/shade_${id}.o ${out}/remarks_${id}.txt)
+  string(APPEND scenes_inc "FASTPOW_SCENE(${id}, \"${scene}.scene\")\n")
+endforeach()
+file(WRITE ${out}/scenes.inc.tmp "${scenes_inc}")
+configure_file(${out}/scenes.inc.tmp ${out}/scenes.inc COPYONLY)
+set_source_files_properties(${out}/remarks_ball_s10.txt ${out}/remarks_ball_s60.txt
+  ${out}/remarks_materials.txt PROPERTIES HEADER_FILE_ONLY TRUE GENERATED TRUE)
+
+add_executable(fastpow-render Render.cpp ${objs})
+target_include_directories(fastpow-render PRIVATE ${dir} ${out} ${LLVM_INCLUDE_DIRS})
+target_compile_definitions(fastpow-render PRIVATE FASTPOW_REMARKS_DIR="${out}")
+llvm_config(fastpow-render USE_SHARED support)
+target_link_libraries(fastpow-render PRIVATE PNG::PNG m)
+
+if(FASTPOW_BUILD_TESTS)
+  # The paper's two images: rendered both ways, within the paper's
+  # per-channel maxima of 3 (S = 10) and 2 (S = 60) levels.
+  add_test(NAME render-paper
+    COMMAND sh -c "$<TARGET_FILE:fastpow-render> --frames 3 --out ${out}/test ${dir}/scenes/ball-s10.scene ${dir}/scenes/ball-s60.scene ${dir}/scenes/materials.scene > ${out}/test.txt && cat ${out}/test.txt && ${FASTPOW_PYTHON} ${dir}/check_render.py ${out}/test.txt ${out}/test")
+endif()

@@ -1,0 +1,24 @@
+/* The scene as the shading kernels see it (C, shared with render.cpp). */
+#ifndef FASTPOW_RENDER_SCENE_ABI_H
+#define FASTPOW_RENDER_SCENE_ABI_H
+
+struct fp_material {
+  float ka[3], kd[3], ks[3], shininess;
+};
+struct fp_light {
+  float dir[3], color[3]; /* dir: unit vector towards the light. */
+};
+struct fp_sphere {
+  float centre[3], radius;
+  int material;
+};
+struct fp_scene {
+  int width, height;
+  float ambient[3];
+  int nlights, nspheres;
+  const struct fp_light *lights;
+  const struct fp_sphere *spheres;
+  const struct fp_material *materials;
+};
+
+#endif
