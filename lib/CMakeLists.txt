@@ -6,6 +6,7 @@ add_library(Fastpow MODULE
   FastpowPass.cpp
   Finalize.cpp
   FunctionOptIn.cpp
+  GPULibrary.cpp
   Lowering.cpp
   Options.cpp
   Planner.cpp

@@ -13,7 +13,12 @@
 #include "llvm/Support/InstructionCost.h"
 #include "llvm/Analysis/ValueTracking.h"
 #include "llvm/Config/llvm-config.h"
+#include "llvm/IR/IRBuilder.h"
+#include "llvm/IR/Module.h"
+#include "llvm/TargetParser/Triple.h"
 #include "llvm/IR/IntrinsicInst.h"
+#include "llvm/IR/IntrinsicsAMDGPU.h"
+#include "llvm/IR/IntrinsicsNVPTX.h"
 #include "llvm/Passes/PassBuilder.h"
 
 #if LLVM_VERSION_MAJOR < 19 || LLVM_VERSION_MAJOR > 22
@@ -120,6 +125,35 @@ inline double costValue(const llvm::InstructionCost &C) {
 #else
   return double(*C.getValue());
 #endif
+}
+
+/// The GPUs' approximate base-2 log and exponential of a float. LLVM 22
+/// made NVPTX's ex2.approx overloaded (llvm.nvvm.ex2.approx.f32).
+inline llvm::Value *gpuLog2Approx(llvm::IRBuilderBase &B, bool NVPTX, llvm::Value *X) {
+  if (NVPTX)
+    return B.CreateIntrinsic(llvm::Intrinsic::nvvm_lg2_approx_f, {}, {X});
+  return B.CreateIntrinsic(llvm::Intrinsic::amdgcn_log, {X->getType()}, {X});
+}
+
+inline llvm::Value *gpuExp2Approx(llvm::IRBuilderBase &B, bool NVPTX, llvm::Value *X) {
+  if (!NVPTX)
+    return B.CreateIntrinsic(llvm::Intrinsic::amdgcn_exp2, {X->getType()}, {X});
+#if LLVM_VERSION_MAJOR >= 22
+  return B.CreateIntrinsic(llvm::Intrinsic::nvvm_ex2_approx, {X->getType()}, {X});
+#else
+  return B.CreateIntrinsic(llvm::Intrinsic::nvvm_ex2_approx_f, {}, {X});
+#endif
+}
+
+/// The module's target; LLVM 21 made Module::getTargetTriple a Triple.
+inline llvm::Triple targetTriple(const llvm::Module &M) {
+  return llvm::Triple(M.getTargetTriple());
+}
+
+/// The GPUs whose approximate units the hw rung uses.
+inline bool isGPU(const llvm::Module &M) {
+  llvm::Triple T = targetTriple(M);
+  return T.isNVPTX() || T.isAMDGPU();
 }
 
 } // namespace compat

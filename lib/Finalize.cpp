@@ -1,6 +1,7 @@
 //===- lib/Finalize.cpp - fastpow's last pass in the pipeline --------------===//
 
 #include "Finalize.h"
+#include "GPULibrary.h"
 #include "ColdCalls.h"
 
 #include "llvm/ADT/SmallPtrSet.h"
@@ -65,6 +66,7 @@ void markEmitted(Instruction &I) {
 
 PreservedAnalyses FastpowFinalizePass::run(Module &M, ModuleAnalysisManager &MAM) {
   bool Changed = expandColdCalls(M);
+  Changed |= releaseGPULibraryPows(M);
   auto &FAM = MAM.getResult<FunctionAnalysisManagerModuleProxy>(M).getManager();
   for (Function &F : M) {
     if (F.isDeclaration())

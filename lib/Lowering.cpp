@@ -94,7 +94,36 @@ Value *floatExponent(IRBuilderBase &B, const PowCall &P, const Plan &Pl,
   return S;
 }
 
+/// The GPU rung: the hardware's approximate units around the multiply,
+/// ex2(s * lg2(x)), with the paper's saturation where the units do not give
+/// it already (lg2(0) = -inf gives 0, lg2(1) = 0 gives 1; s = 0 needs its
+/// case, 0 * -inf being NaN). AMDGPU's v_log_f32 flushes subnormals, so
+/// those are scaled by 2^32 first where the facts leave them open.
+Value *emitHardware(IRBuilderBase &B, const PowCall &P, const Plan &Pl) {
+  Value *X = P.base();
+  bool NVPTX = compat::targetTriple(*P.Call->getModule()).isNVPTX();
+  Value *S = floatExponent(B, P, Pl, X->getType());
+  Value *Log;
+  if (!NVPTX && Pl.Facts.BaseMayBeSubnormal) {
+    Value *Tiny = B.CreateFCmpOLT(X, ConstantFP::get(X->getType(), 0x1p-126));
+    Value *Scaled = B.CreateSelect(Tiny, B.CreateFMul(X, ConstantFP::get(X->getType(), 0x1p32)), X);
+    Value *Unscale = B.CreateSelect(Tiny, ConstantFP::get(X->getType(), 32.0),
+                                    ConstantFP::get(X->getType(), 0.0));
+    Log = B.CreateFSub(compat::gpuLog2Approx(B, NVPTX, Scaled), Unscale);
+  } else {
+    Log = compat::gpuLog2Approx(B, NVPTX, X);
+  }
+  Value *R = compat::gpuExp2Approx(B, NVPTX, B.CreateFMul(S, Log, "fastpow.product"));
+  if (Pl.Facts.ExponentMayBeZero)
+    R = B.CreateSelect(B.CreateFCmpOEQ(S, ConstantFP::get(S->getType(), 0.0)),
+                       ConstantFP::get(X->getType(), 1.0), R);
+  R->setName("fastpow");
+  return R;
+}
+
 Value *emitDatapath(IRBuilderBase &B, const PowCall &P, const Plan &Pl) {
+  if (Pl.row().GPUOnly)
+    return emitHardware(B, P, Pl);
   Value *X = P.base();
   Type *WordTy = withShapeOf(B.getInt32Ty(), X->getType());
   IRBuilderOps O(B, WordTy);

@@ -97,12 +97,17 @@ std::string budgetText(const FastpowOptions &Opts) {
 /// The rungs a call may take: the one the user named (or fmul), or with a
 /// budget every rung whose bounds meet it. Double calls have the paper's
 /// datapath only. Empty, with \p Why, when nothing meets the budget.
-SmallVector<RungId, NumRungs> candidateRungs(const FastpowOptions &Opts,
-                                             bool IsDouble, std::string &Why) {
+SmallVector<RungId, NumRungs> candidateRungs(const FastpowOptions &Opts, bool IsDouble,
+                                             bool GPU, bool Vector, std::string &Why) {
   SmallVector<RungId, NumRungs> Ids;
+  // The hw rung needs the GPUs' units, which exist for scalars only.
+  auto Emittable = [&](const Rung &R) { return !R.GPUOnly || (GPU && !Vector); };
+  RungId Default = GPU && !Vector ? RungId::Hardware : RungId::Fmul;
   if (IsDouble || Opts.Rung || !Opts.hasBudget()) {
-    const Rung &R = rung(IsDouble ? RungId::Paper : Opts.Rung.value_or(RungId::Fmul));
-    if (withinBudget(R, Opts))
+    const Rung &R = rung(IsDouble ? RungId::Paper : Opts.Rung.value_or(Default));
+    if (!Emittable(R))
+      Why = formatv("rung '{0}' needs a scalar call on an NVPTX or AMDGPU target", R.Name).str();
+    else if (withinBudget(R, Opts))
       Ids.push_back(R.Id);
     else
       Why = formatv("{0} rung '{1}' does not meet the budget ({2}); it guarantees "
@@ -114,14 +119,14 @@ SmallVector<RungId, NumRungs> candidateRungs(const FastpowOptions &Opts,
     return Ids;
   }
   for (const Rung &R : Rungs)
-    if (withinBudget(R, Opts))
+    if (Emittable(R) && withinBudget(R, Opts))
       Ids.push_back(R.Id);
   if (Ids.empty())
     Why = formatv("no rung meets the budget ({0}); the most accurate, '{1}', "
                   "guarantees max abs error {2}, max rel error {3}",
-                  budgetText(Opts), Rungs[NumRungs - 1].Name,
-                  number(Rungs[NumRungs - 1].MaxAbsError),
-                  number(Rungs[NumRungs - 1].MaxRelError))
+                  budgetText(Opts), rung(RungId::Poly6).Name,
+                  number(rung(RungId::Poly6).MaxAbsError),
+                  number(rung(RungId::Poly6).MaxRelError))
               .str();
   return Ids;
 }
@@ -321,6 +326,8 @@ Decision planPow(const PowCall &P, const TargetLibraryInfo &TLI,
   FPRange Base = computeFPRange(P.base(), SQ.getWithInstruction(P.Call));
   if (FMF.noNaNs()) // A NaN argument would make the call poison.
     Base.MayBeNaN = false;
+  if (P.BaseNonNegative) // OpenCL's powr: x < 0 is outside its definition.
+    Base.Lo = std::max(Base.Lo, 0.0);
   // A scene file is the user's promise about its specular calls: those
   // with a run-time exponent or one of the scene's.
   const Scene *Sc = Opts.SceneFacts ? &*Opts.SceneFacts : nullptr;
@@ -336,7 +343,9 @@ Decision planPow(const PowCall &P, const TargetLibraryInfo &TLI,
   // The rungs the options allow, each planned and costed; the cheapest wins
   // (without a budget there is one: the named rung, or fmul).
   std::string NoRungWhy;
-  SmallVector<RungId, NumRungs> Candidates = candidateRungs(Opts, Pl.IsDouble, NoRungWhy);
+  SmallVector<RungId, NumRungs> Candidates =
+      candidateRungs(Opts, Pl.IsDouble, compat::isGPU(*P.Call->getModule()),
+                     Ty->isVectorTy(), NoRungWhy);
   if (Candidates.empty())
     return Decision::leave("NoRungWithinBudget", NoRungWhy);
   std::optional<Decision> Best, FirstLeft;

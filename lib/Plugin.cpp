@@ -23,6 +23,7 @@
 #include "Compat.h"
 #include "FastpowPass.h"
 #include "Finalize.h"
+#include "GPULibrary.h"
 #include "Options.h"
 
 #include "llvm-c/Core.h"
@@ -73,13 +74,15 @@ struct CommandLine {
   cl::opt<RungId> Variant{
       "fast-specular-variant", cl::init(RungId::Fmul),
       cl::desc("The rung of the accuracy ladder for float pow calls (default: "
-               "fmul, or with an error budget the cheapest rung that meets it)"),
+               "fmul, hw on NVPTX and AMDGPU; with an error budget the cheapest "
+               "rung that meets it)"),
       cl::values(clEnumValN(RungId::Paper, "paper", rung(RungId::Paper).Summary),
                  clEnumValN(RungId::Fmul, "fmul", rung(RungId::Fmul).Summary),
                  clEnumValN(RungId::Poly3, "poly3", rung(RungId::Poly3).Summary),
                  clEnumValN(RungId::Poly4, "poly4", rung(RungId::Poly4).Summary),
                  clEnumValN(RungId::Poly5, "poly5", rung(RungId::Poly5).Summary),
-                 clEnumValN(RungId::Poly6, "poly6", rung(RungId::Poly6).Summary))};
+                 clEnumValN(RungId::Poly6, "poly6", rung(RungId::Poly6).Summary),
+                 clEnumValN(RungId::Hardware, "hw", rung(RungId::Hardware).Summary))};
 
   cl::opt<double, false, BudgetParser> MaxAbsError{
       "fast-specular-max-abs-error", cl::init(0.0), cl::value_desc("E"),
@@ -201,6 +204,8 @@ static void registerCallbacks(PassBuilder &PB) {
          ArrayRef<PassBuilder::PipelineElement>) {
         if (Name == "fastpow-widen-cold")
           MPM.addPass(FastpowWidenColdPass());
+        else if (Name == "fastpow-hold-gpu-library")
+          MPM.addPass(FastpowHoldGPULibraryPass());
         else if (Name == "fastpow-finalize")
           MPM.addPass(FastpowFinalizePass());
         else
@@ -209,6 +214,7 @@ static void registerCallbacks(PassBuilder &PB) {
       });
   compat::registerEarlySimplification(
       PB, [](ModulePassManager &MPM, OptimizationLevel) {
+        MPM.addPass(FastpowHoldGPULibraryPass());
         MPM.addPass(createModuleToFunctionPassAdaptor(
             FastpowPass(pipelineOptions(/*Late=*/false))));
       });

@@ -20,6 +20,25 @@ std::optional<PowCall> recognizePow(CallInst &CI) {
   StringRef Name = Callee->getName();
   if (Name == "pow" || Name == "powf" || Name == "powl")
     return PowCall{&CI, false, Name};
+  struct GPUPow {
+    const char *Name;
+    bool BaseNonNegative;
+  };
+  static const GPUPow GPUPows[] = {
+      {"__nv_powf", false},  {"__nv_fast_powf", false}, {"__nv_pow", false},
+      {"_Z3powff", false},   {"_Z3powdd", false},       {"_Z4powrff", true},
+      {"_Z4powrdd", true},   {"_Z11native_powrff", true}, {"_Z11native_powrdd", true}};
+  Type *Ty = CI.getType();
+  if (!Ty->isFloatingPointTy() || CI.getArgOperand(0)->getType() != Ty ||
+      CI.getArgOperand(1)->getType() != Ty)
+    return std::nullopt;
+  for (const GPUPow &G : GPUPows)
+    if (Name == G.Name) {
+      PowCall P{&CI, false, Name};
+      P.IsGPULibrary = true;
+      P.BaseNonNegative = G.BaseNonNegative;
+      return P;
+    }
   return std::nullopt;
 }
 
@@ -36,6 +55,10 @@ const char *whyNotMathPow(const PowCall &P, const TargetLibraryInfo &TLI) {
     return nullptr;
   if (CI.isNoBuiltin())
     return "the call is nobuiltin";
+  // libdevice is linked into the module before optimization, so its pow is
+  // defined here; the target's library info does not list these names.
+  if (P.IsGPULibrary)
+    return nullptr;
   const Function &Callee = *CI.getCalledFunction();
   if (!Callee.isDeclaration())
     return "it calls a pow defined in this module, not the library's";

@@ -24,6 +24,10 @@ struct PowCall {
   llvm::CallInst *Call;
   bool IsIntrinsic;      // llvm.pow.* or llvm.powi.* rather than a libcall.
   llvm::StringRef Name;  // "llvm.pow.f32", "powf", ...
+  // A GPU library's pow: CUDA's libdevice (__nv_powf, linked into the module
+  // before optimization) or OpenCL C's builtins (_Z3powff, ...).
+  bool IsGPULibrary = false;
+  bool BaseNonNegative = false; // OpenCL's powr: defined for x >= 0 only.
   bool hasIntegerExponent() const {
     return exponent()->getType()->isIntOrIntVectorTy();
   }
@@ -31,8 +35,10 @@ struct PowCall {
   llvm::Value *exponent() const { return Call->getArgOperand(1); }
 };
 
-/// Any call that names pow: llvm.pow.*, llvm.powi.*, or a direct call to
-/// pow, powf or powl with two arguments, whatever its attributes.
+/// Any call that names pow: llvm.pow.*, llvm.powi.*, a direct call to pow,
+/// powf or powl with two arguments, whatever its attributes, or a GPU
+/// library's: libdevice's __nv_powf, __nv_fast_powf and __nv_pow, OpenCL's
+/// pow, powr and native_powr (float and double, in their mangled names).
 std::optional<PowCall> recognizePow(llvm::CallInst &CI);
 
 /// Why \p P must keep its exact semantics regardless of what the user opted

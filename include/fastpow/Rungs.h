@@ -19,7 +19,7 @@
 
 namespace fastpow {
 
-enum class RungId : uint8_t { Paper, Fmul, Poly3, Poly4, Poly5, Poly6 };
+enum class RungId : uint8_t { Paper, Fmul, Poly3, Poly4, Poly5, Poly6, Hardware };
 
 struct Rung {
   RungId Id;
@@ -30,6 +30,7 @@ struct Rung {
   double MaxAbsError;     // |fast - x^s| for x in [0, 1], s in its domain.
   double MaxRelError;     // For results of at least 2^-125; inf: unbounded.
   const PolyRung *Poly;   // Polynomial rungs; null for the segment rungs.
+  bool GPUOnly = false;   // Emitted only for NVPTX and AMDGPU targets.
 };
 
 constexpr double Unbounded = std::numeric_limits<double>::infinity();
@@ -62,6 +63,16 @@ inline constexpr Rung Rungs[] = {
      "degree-6 log2 and degree-4 2^-y polynomials in float: bounded relative "
      "error for every normal result",
      Unbounded, Unbounded, 6.0e-6, 1.0e-3, &Poly6Rung},
+    // GPU only: the hardware's approximate log2 and 2^x units around the
+    // multiply (the paper's unit, in silicon). Its bound is derived from
+    // the PTX ISA's documented maxima (lg2.approx.f32: 2^-22.6 absolute,
+    // ex2.approx.f32: 2^-22.5 relative), which s < 256 multiplies by at
+    // most 256 ln 2: not measured here (no GPU). The runtime models it as
+    // exp2f(s * log2f(x)).
+    {RungId::Hardware, "hw", // GPU only
+     "the GPU's approximate log2 and exp2 units (NVPTX lg2.approx/ex2.approx, "
+     "AMDGPU v_log_f32/v_exp_f32) around s * log2 x",
+     256.0, 256.0, 5.0e-5, Unbounded, nullptr, true},
 };
 
 constexpr unsigned NumRungs = sizeof(Rungs) / sizeof(Rungs[0]);

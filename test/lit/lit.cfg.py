@@ -5,7 +5,7 @@ import lit.formats
 
 config.name = "Fastpow"
 config.test_format = lit.formats.ShTest(not config.use_lit_shell_false)
-config.suffixes = [".ll", ".c", ".cpp"]
+config.suffixes = [".ll", ".c", ".cpp", ".cu", ".cl"]
 config.excludes = ["Inputs"]
 config.test_source_root = os.path.dirname(__file__)
 config.test_exec_root = config.fastpow_lit_obj_root
@@ -26,3 +26,7 @@ config.available_features.add(f"llvm{config.llvm_major}")
 import platform
 if platform.machine() in ("x86_64", "AMD64"):
     config.available_features.add("x86_64")
+# CUDA's own headers and libdevice, where the toolkit is installed (the
+# CUDA tests also run without it, on declarations of their own).
+if os.path.exists("/usr/local/cuda/nvvm/libdevice/libdevice.10.bc"):
+    config.available_features.add("cuda-toolkit")

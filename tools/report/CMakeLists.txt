@@ -25,6 +25,9 @@ file(STRINGS ${CMAKE_SOURCE_DIR}/include/fastpow/Rungs.h rung_rows
 set(rungs)
 set(rungs_inc "")
 foreach(row ${rung_rows})
+  if(row MATCHES "GPU only") # Emitted for NVPTX and AMDGPU only.
+    continue()
+  endif()
   string(REGEX REPLACE ".*\"([a-z0-9]+)\".*" "\\1" name "${row}")
   list(APPEND rungs ${name})
   string(APPEND rungs_inc "FASTPOW_RUNG(${name})\n")

@@ -83,3 +83,7 @@ declare float @llvm.maxnum.f32(float, float)
 declare float @llvm.minnum.f32(float, float)
 declare double @llvm.maxnum.f64(double, double)
 declare double @llvm.minnum.f64(double, double)
+
+; The hardware rung exists on NVPTX and AMDGPU only.
+; RUN: %fastpow-opt -passes='fastpow<variant=hw>' -pass-remarks-missed=fastpow -disable-output %s 2>&1 | FileCheck %s --check-prefix=HW
+; HW: left 'llvm.pow.f32' alone: rung 'hw' needs a scalar call on an NVPTX or AMDGPU target

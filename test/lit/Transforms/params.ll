@@ -12,7 +12,7 @@
 ; RUN: %fastpow-opt -passes='fastpow<policy=total;double;max-chain=3;no-missed-remarks;no-cost-model>' -disable-output %s
 ; RUN: %fastpow-opt -passes='fastpow<variant=poly5;max-abs-error=1e-4;max-rel-error=0.5>' -disable-output %s
 
-; POLICY:  fastpow: invalid fastpow pass parameter 'bogus': unknown policy (expected policy=guard|total|leave, variant=paper|fmul|poly3|poly4|poly5|poly6, max-abs-error=E, max-rel-error=E, scene=FILE, double, no-double, max-chain=N, opt-in-only, no-missed-remarks, no-cost-model)
+; POLICY:  fastpow: invalid fastpow pass parameter 'bogus': unknown policy (expected policy=guard|total|leave, variant=paper|fmul|poly3|poly4|poly5|poly6|hw, max-abs-error=E, max-rel-error=E, scene=FILE, double, no-double, max-chain=N, opt-in-only, no-missed-remarks, no-cost-model)
 ; CHAIN:   fastpow: invalid fastpow pass parameter 'x': not a number of multiplies in 0..64
 ; UNKNOWN: fastpow: invalid fastpow pass parameter 'frobnicate': unknown parameter
 ; The plugin's line comes first; LLVM's own "unknown pass name" follows it.
