@@ -1,7 +1,8 @@
 // The same kernel through CUDA's own headers and libdevice (powf is
 // __nv_powf, linked into the module before optimization and held as a call
 // until the kernel's clamp is in view): 21 PTX lines against libdevice's 97.
-// REQUIRES: cuda-toolkit
+// (clang 19 does not parse CUDA 13's headers.)
+// REQUIRES: cuda-toolkit, llvm22
 // RUN: %clang-fastpow -x cuda --cuda-gpu-arch=sm_90 --cuda-path=/usr/local/cuda --cuda-device-only -Wno-unknown-cuda-version -O2 -S -o - %s -mllvm -fast-specular | FileCheck %s
 // RUN: %clang-fastpow -x cuda --cuda-gpu-arch=sm_90 --cuda-path=/usr/local/cuda --cuda-device-only -Wno-unknown-cuda-version -O2 -S -o /dev/null %s -mllvm -fast-specular -Rpass=fastpow 2>&1 | FileCheck %s --check-prefix=REMARK
 

@@ -16,8 +16,9 @@ extern "C" __device__ float __nv_powf(float, float);
 // CHECK: ex2.approx.f32
 // CHECK-NOT: call
 // CHECK: ret;
-// REMARK: cuda.cu:[[@LINE+5]]:{{[0-9]+}}: remark: replaced '__nv_powf' (lowering inline-hw, exponent 24.6, max abs error 5e-05; left out: range guard, subnormal renormalization, s == 0 case). 3 instructions
-// OFF: call.uni (retval0), __nv_powf,
+// REMARK: cuda.cu:[[@LINE+6]]:{{[0-9]+}}: remark: replaced '__nv_powf' (lowering inline-hw, exponent 24.6, max abs error 5e-05; left out: range guard, subnormal renormalization, s == 0 case). 3 instructions
+// OFF-NOT: lg2.approx
+// OFF: __nv_powf
 __global__ void spec(float *out, const float *in, int n) {
   int i = __nvvm_read_ptx_sreg_tid_x();
   if (i < n)
