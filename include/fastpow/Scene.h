@@ -27,6 +27,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <fstream>
 #include <limits>
 #include <optional>
 #include <sstream>
@@ -176,6 +177,18 @@ inline std::optional<Scene> parseScene(const std::string &Text, std::string &Err
     return std::nullopt;
   }
   return Sc;
+}
+
+/// Reads and parses a scene file; on error, nullopt and \p Error says why.
+inline std::optional<Scene> readSceneFile(const std::string &Path, std::string &Error) {
+  std::ifstream In(Path);
+  if (!In) {
+    Error = "cannot read it";
+    return std::nullopt;
+  }
+  std::stringstream Text;
+  Text << In.rdbuf();
+  return parseScene(Text.str(), Error);
 }
 
 } // namespace fastpow

@@ -154,14 +154,10 @@ int main(int argc, char **argv) {
            "(whole image) | paper: max error, PSNR | frame pow / Fastpow |\n"
         << "|---|---|---|---|---|---|---|\n";
   for (const std::string &Path : SceneFiles) {
-    std::ifstream In(Path);
-    std::stringstream Text;
-    Text << In.rdbuf();
     std::string Error;
-    std::optional<Scene> Sc = In ? parseScene(Text.str(), Error) : std::nullopt;
+    std::optional<Scene> Sc = readSceneFile(Path, Error);
     if (!Sc) {
-      std::fprintf(stderr, "fastpow-render: %s: %s\n", Path.c_str(),
-                   In ? Error.c_str() : "cannot read it");
+      std::fprintf(stderr, "fastpow-render: %s: %s\n", Path.c_str(), Error.c_str());
       return 1;
     }
     std::vector<fp_material> Mats;

@@ -512,15 +512,8 @@ int main(int argc, char **argv) {
       "DIR/report.md, report.json, report.csv, error_vs_time.png and heatmap.png.\n");
   std::optional<Scene> Sc;
   if (!SceneFile.empty()) {
-    std::ifstream In(SceneFile);
-    std::stringstream Text;
-    Text << In.rdbuf();
     std::string Error;
-    if (In.fail() && Text.str().empty()) {
-      std::fprintf(stderr, "fastpow-report: cannot read scene file '%s'\n", SceneFile.c_str());
-      return 1;
-    }
-    Sc = parseScene(Text.str(), Error);
+    Sc = readSceneFile(SceneFile, Error);
     if (!Sc) {
       std::fprintf(stderr, "fastpow-report: %s: %s\n", SceneFile.c_str(), Error.c_str());
       return 1;

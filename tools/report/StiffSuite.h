@@ -10,6 +10,8 @@
 #ifndef FASTPOW_REPORT_STIFFSUITE_H
 #define FASTPOW_REPORT_STIFFSUITE_H
 
+#include "fastpow/FloatBits.h"
+
 #include <cmath>
 #include <cstdint>
 #include <cstdio>
@@ -29,16 +31,8 @@ struct Case {
 
 using PowFn = std::function<float(float, float)>;
 
-inline float floatOfBits(uint32_t B) {
-  float F;
-  std::memcpy(&F, &B, sizeof F);
-  return F;
-}
-inline uint32_t bitsOfFloat(float F) {
-  uint32_t B;
-  std::memcpy(&B, &F, sizeof B);
-  return B;
-}
+inline float floatOfBits(uint32_t B) { return floatOf(B); }
+inline uint32_t bitsOfFloat(float F) { return bitsOf(F); }
 
 struct NamedBase {
   const char *Name;
