@@ -9,6 +9,7 @@
 #include "Lowering.h"
 #include "Planner.h"
 #include "PowCall.h"
+#include "Remarks.h"
 
 #include "llvm/ADT/SmallString.h"
 #include "llvm/ADT/StringExtras.h"
@@ -188,46 +189,6 @@ OptimizationRemark transformedRemark(const PowCall &P, const Plan &Pl, bool InLo
   }
 }
 
-/// The remarks of one function, emitted once per source call: inlined
-/// copies of a call with the same decision give one remark that counts them.
-class RemarkQueue {
-public:
-  explicit RemarkQueue(OptimizationRemarkEmitter &ORE) : ORE(ORE) {}
-
-  /// \p Call tells apart calls without a location, which never merge.
-  template <class RemarkT> void add(RemarkT R, const CallInst *Call) {
-    if (!ORE.enabled())
-      return;
-    const DiagnosticLocation &L = R.getLocation();
-    std::string Key = "call " + std::to_string(reinterpret_cast<uintptr_t>(Call));
-    if (L.isValid())
-      Key = std::string(L.getRelativePath()) + ":" + std::to_string(L.getLine()) + ":" +
-            std::to_string(L.getColumn());
-    Key += "|" + R.getRemarkName().str() + "|" + R.getMsg();
-    auto [It, New] = Index.try_emplace(Key, Remarks.size());
-    if (New)
-      Remarks.push_back({std::make_unique<RemarkT>(std::move(R)), 0});
-    ++Remarks[It->second].Copies;
-  }
-
-  void emit() {
-    for (Pending &P : Remarks) {
-      if (P.Copies > 1)
-        *P.Remark << " (" << ore::NV("Copies", P.Copies) << " inlined copies of one source call)";
-      ORE.emit(*P.Remark);
-    }
-  }
-
-private:
-  struct Pending {
-    std::unique_ptr<DiagnosticInfoOptimizationBase> Remark;
-    unsigned Copies;
-  };
-  OptimizationRemarkEmitter &ORE;
-  std::vector<Pending> Remarks;
-  StringMap<size_t> Index;
-};
-
 bool enabledFor(const Function &F, const FastpowOptions &Opts) {
   OptIn Annotated = functionOptIn(F);
   if (Annotated == OptIn::Off)
@@ -264,7 +225,10 @@ PreservedAnalyses FastpowPass::run(Function &F, FunctionAnalysisManager &FAM) {
     bool InLoop; // Read before any guard splits a block (LoopInfo goes stale).
   };
   SmallVector<Lowering, 8> Lowerings;
-  RemarkQueue Remarks(ORE);
+  // One remark per source call: in this function, or, in clang's pipeline,
+  // in the whole module (the queue is emitted after the last function).
+  RemarkQueue Local;
+  RemarkQueue &Remarks = Shared ? *Shared : Local;
   auto &TTI = FAM.getResult<TargetIRAnalysis>(F);
   for (const PowCall &P : Calls) {
     bool InLoop = LI.getLoopFor(P.Call->getParent()) != nullptr;
@@ -275,7 +239,8 @@ PreservedAnalyses FastpowPass::run(Function &F, FunctionAnalysisManager &FAM) {
                                    P.Call->getParent());
         R << "left '" << ore::NV("Callee", P.Name) << "' alone: "
           << ore::NV("Reason", D.Reason);
-        Remarks.add(std::move(R), P.Call);
+        if (ORE.enabled())
+          Remarks.add(std::move(R), P.Call);
       }
       continue;
     }
@@ -283,7 +248,8 @@ PreservedAnalyses FastpowPass::run(Function &F, FunctionAnalysisManager &FAM) {
       Remarks.add(transformedRemark(P, D.P, InLoop), P.Call);
     Lowerings.push_back({P, D.P, InLoop});
   }
-  Remarks.emit();
+  if (!Shared)
+    Remarks.emit();
 
   bool ChangedCFG = false;
   for (const Lowering &L : Lowerings) {

@@ -4,6 +4,7 @@
 #define FASTPOW_FASTPOWPASS_H
 
 #include "Options.h"
+#include "Remarks.h"
 
 #include "llvm/IR/PassManager.h"
 
@@ -13,7 +14,12 @@ namespace fastpow {
 /// call site's facts allow it (see docs/DESIGN.md), and says so in remarks.
 class FastpowPass : public llvm::PassInfoMixin<FastpowPass> {
 public:
-  explicit FastpowPass(FastpowOptions Opts = {}) : Opts(Opts) {}
+  /// With \p Shared, remarks go to that queue (emitted by
+  /// FastpowEmitRemarksPass once every function has run) instead of being
+  /// emitted function by function.
+  explicit FastpowPass(FastpowOptions Opts = {},
+                       std::shared_ptr<RemarkQueue> Shared = nullptr)
+      : Opts(Opts), Shared(std::move(Shared)) {}
   llvm::PreservedAnalyses run(llvm::Function &F,
                               llvm::FunctionAnalysisManager &FAM);
   // Run on optnone functions too, so that leaving them alone is reported.
@@ -21,6 +27,7 @@ public:
 
 private:
   FastpowOptions Opts;
+  std::shared_ptr<RemarkQueue> Shared;
 };
 
 } // namespace fastpow

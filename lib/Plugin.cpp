@@ -220,8 +220,11 @@ static void registerCallbacks(PassBuilder &PB) {
       });
   compat::registerOptimizerEarly(
       PB, [](ModulePassManager &MPM, OptimizationLevel) {
+        // The late run reports once per source call across the module.
+        auto Remarks = std::make_shared<RemarkQueue>();
         MPM.addPass(createModuleToFunctionPassAdaptor(
-            FastpowPass(pipelineOptions(/*Late=*/true))));
+            FastpowPass(pipelineOptions(/*Late=*/true), Remarks)));
+        MPM.addPass(FastpowEmitRemarksPass(Remarks));
         MPM.addPass(FastpowWidenColdPass());
       });
   compat::registerOptimizerLast(PB,

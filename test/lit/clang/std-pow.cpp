@@ -32,8 +32,13 @@ float specular_fast(float d) {
 // One source call inlined three times into one function gives one remark
 // that counts the copies.
 static inline float highlight(float d) { return std::pow(std::max(0.f, d), 31.5f); }
-// CHECK: std-pow.cpp:[[@LINE-1]]:{{[0-9]+}}: remark: replaced 'powf' (lowering guarded-inline-fmul, exponent 31.5, {{.*}} (3 inlined copies of one source call)
+// CHECK: std-pow.cpp:[[@LINE-1]]:{{[0-9]+}}: remark: replaced 'powf' (lowering guarded-inline-fmul, exponent 31.5, {{.*}} (6 inlined copies of one source call)
 // CHECK-NOT: exponent 31.5
 float three_lights(float a, float b, float c) {
   return highlight(a) + highlight(b) + highlight(c);
 }
+
+// Across functions too: the helper inlined into two more functions gives no
+// second remark (the module's remarks are emitted once per source call).
+float one_light(float a) { return highlight(a); }
+float two_lights(float a, float b) { return highlight(a) * highlight(b); }
