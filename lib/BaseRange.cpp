@@ -219,6 +219,8 @@ public:
   FPRange rangeOf(const Value *V, const SimplifyQuery &SQ, unsigned Depth);
 
 private:
+  FPRange rangeOfOpenCLCall(const llvm::CallInst *CI, const SimplifyQuery &SQ,
+                            unsigned Depth);
   FPRange rangeOfIntrinsic(const IntrinsicInst *II, const SimplifyQuery &SQ,
                            unsigned Depth);
   FPRange rangeOfInstruction(const Instruction *I, const SimplifyQuery &SQ,
@@ -232,31 +234,54 @@ private:
 
 } // namespace
 
+/// The range of max(A, B) or min(A, B): maximum/minimum propagate NaN;
+/// maxnum/minnum (and C's and OpenCL's fmax/fmin) return the other operand
+/// when one is NaN. (Whether a signaling NaN is quieted instead is
+/// target-dependent; LLVM treats NaNs as quiet outside constrained FP, and
+/// so does this analysis.)
+static FPRange minMaxRange(const FPRange &A, const FPRange &B, bool IsMax,
+                           bool NaNPropagates) {
+  FPRange R;
+  R.Lo = IsMax ? std::max(A.Lo, B.Lo) : std::min(A.Lo, B.Lo);
+  R.Hi = IsMax ? std::max(A.Hi, B.Hi) : std::min(A.Hi, B.Hi);
+  R.KnownNotSubnormal = A.KnownNotSubnormal && B.KnownNotSubnormal;
+  if (NaNPropagates) {
+    R.MayBeNaN = A.MayBeNaN || B.MayBeNaN;
+    return R;
+  }
+  R.MayBeNaN = A.MayBeNaN && B.MayBeNaN;
+  if (A.MayBeNaN)
+    R = R.unionWith(FPRange{B.Lo, B.Hi, R.MayBeNaN, B.KnownNotSubnormal});
+  if (B.MayBeNaN)
+    R = R.unionWith(FPRange{A.Lo, A.Hi, R.MayBeNaN, A.KnownNotSubnormal});
+  return R;
+}
+
+FPRange RangeWalk::rangeOfOpenCLCall(const CallInst *CI, const SimplifyQuery &SQ,
+                                     unsigned Depth) {
+  // OpenCL C's fmin, fmax and clamp (= fmin(fmax(x, lo), hi)), which stay
+  // calls on targets without a device library (NVPTX).
+  const Function *Callee = CI->getCalledFunction();
+  if (!Callee || !CI->getType()->isFloatTy())
+    return FPRange();
+  StringRef Name = Callee->getName();
+  auto Arg = [&](unsigned I) { return rangeOf(CI->getArgOperand(I), SQ, Depth + 1); };
+  if (Name == "_Z4fminff" || Name == "_Z4fmaxff")
+    return minMaxRange(Arg(0), Arg(1), Name == "_Z4fmaxff", false);
+  if (Name == "_Z5clampfff")
+    return minMaxRange(minMaxRange(Arg(0), Arg(1), true, false), Arg(2), false, false);
+  return FPRange();
+}
+
 FPRange RangeWalk::rangeOfIntrinsic(const IntrinsicInst *II,
                                     const SimplifyQuery &SQ, unsigned Depth) {
   Intrinsic::ID ID = II->getIntrinsicID();
   auto Arg = [&](unsigned I) { return rangeOf(II->getArgOperand(I), SQ, Depth + 1); };
   if (compat::isMaxNumLike(ID) || compat::isMinNumLike(ID) ||
       ID == Intrinsic::maximum || ID == Intrinsic::minimum) {
-    FPRange A = Arg(0), B = Arg(1);
     bool IsMax = compat::isMaxNumLike(ID) || ID == Intrinsic::maximum;
-    FPRange R;
-    R.Lo = IsMax ? std::max(A.Lo, B.Lo) : std::min(A.Lo, B.Lo);
-    R.Hi = IsMax ? std::max(A.Hi, B.Hi) : std::min(A.Hi, B.Hi);
-    R.KnownNotSubnormal = A.KnownNotSubnormal && B.KnownNotSubnormal;
-    if (ID == Intrinsic::maximum || ID == Intrinsic::minimum) {
-      R.MayBeNaN = A.MayBeNaN || B.MayBeNaN; // NaN propagates.
-      return R;
-    }
-    // maxnum/minnum return the other operand when one is NaN. (Whether a
-    // signaling NaN is quieted instead is target-dependent; LLVM treats NaNs
-    // as quiet outside constrained FP, and so does this analysis.)
-    R.MayBeNaN = A.MayBeNaN && B.MayBeNaN;
-    if (A.MayBeNaN)
-      R = R.unionWith(FPRange{B.Lo, B.Hi, R.MayBeNaN, B.KnownNotSubnormal});
-    if (B.MayBeNaN)
-      R = R.unionWith(FPRange{A.Lo, A.Hi, R.MayBeNaN, A.KnownNotSubnormal});
-    return R;
+    bool NaNPropagates = ID == Intrinsic::maximum || ID == Intrinsic::minimum;
+    return minMaxRange(Arg(0), Arg(1), IsMax, NaNPropagates);
   }
   if (ID == Intrinsic::fabs) {
     FPRange A = Arg(0);
@@ -274,6 +299,8 @@ FPRange RangeWalk::rangeOfInstruction(const Instruction *I,
                                       const SimplifyQuery &SQ, unsigned Depth) {
   if (auto *II = dyn_cast<IntrinsicInst>(I))
     return rangeOfIntrinsic(II, SQ, Depth);
+  if (auto *CI = dyn_cast<CallInst>(I))
+    return rangeOfOpenCLCall(CI, SQ, Depth);
   if (auto *Sel = dyn_cast<SelectInst>(I)) {
     const Value *Cond = Sel->getCondition();
     FPRange T = rangeOf(Sel->getTrueValue(), SQ, Depth + 1)

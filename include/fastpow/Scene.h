@@ -15,6 +15,8 @@
 // entries, which the pass and the report ignore:
 //
 //   image 160 160                          # width and height in pixels
+//   camera 1                               # orthographic, down -z: the
+//                                          # half-height of the view
 //   ambient 0.1 0.1 0.1                    # ambient light, per channel
 //   light 1 1 2  1 1 1                     # direction to the light, colour
 //   sphere 0 0 0 0.8 plastic               # centre, radius, material
@@ -57,6 +59,7 @@ struct Scene {
   double BaseLo = 0, BaseHi = 1;
   // The picture (tools/render): an orthographic view down -z.
   unsigned Width = 160, Height = 160;
+  float ViewHalfHeight = 1;
   float Ambient[3] = {1, 1, 1};
   std::vector<SceneLight> Lights;
   std::vector<SceneSphere> Spheres;
@@ -145,6 +148,9 @@ inline std::optional<Scene> parseScene(const std::string &Text, std::string &Err
       if (!(Words >> Sc.Width >> Sc.Height) || (Words >> Extra) || !Sc.Width ||
           !Sc.Height || Sc.Width > 8192 || Sc.Height > 8192)
         return Fail("expected 'image WIDTH HEIGHT' (1 to 8192)");
+    } else if (Kind == "camera") {
+      if (!(Words >> Sc.ViewHalfHeight) || (Words >> Extra) || !(Sc.ViewHalfHeight > 0))
+        return Fail("expected 'camera HALF-HEIGHT' (an orthographic view down -z)");
     } else if (Kind == "ambient") {
       if (!(Words >> Sc.Ambient[0] >> Sc.Ambient[1] >> Sc.Ambient[2]) || (Words >> Extra))
         return Fail("expected 'ambient R G B'");
@@ -169,7 +175,7 @@ inline std::optional<Scene> parseScene(const std::string &Text, std::string &Err
       Sc.Spheres.push_back(Sp);
     } else {
       return Fail("unknown entry '" + Kind +
-                  "' (expected base, material, image, ambient, light or sphere)");
+                  "' (expected base, material, image, camera, ambient, light or sphere)");
     }
   }
   if (Sc.Materials.empty()) {

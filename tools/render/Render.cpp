@@ -179,7 +179,7 @@ int main(int argc, char **argv) {
     std::vector<fp_sphere> Spheres;
     for (const SceneSphere &S : Sc->Spheres)
       Spheres.push_back({{S.Centre[0], S.Centre[1], S.Centre[2]}, S.Radius, int(S.Material)});
-    fp_scene S{int(Sc->Width), int(Sc->Height),
+    fp_scene S{int(Sc->Width), int(Sc->Height), Sc->ViewHalfHeight,
                {Sc->Ambient[0], Sc->Ambient[1], Sc->Ambient[2]},
                int(Lights.size()), int(Spheres.size()), Lights.data(), Spheres.data(),
                Mats.data()};

@@ -14,6 +14,7 @@ struct fp_sphere {
 };
 struct fp_scene {
   int width, height;
+  float view; /* Orthographic camera down -z: half the view's height. */
   float ambient[3];
   int nlights, nspheres;
   const struct fp_light *lights;

@@ -18,8 +18,8 @@ int KERNEL(render)(const struct fp_scene *sc, unsigned char *rgb) {
   float aspect = (float)sc->width / (float)sc->height;
   for (int y = 0; y < sc->height; ++y)
     for (int x = 0; x < sc->width; ++x) {
-      float px = ((x + 0.5f) / sc->width * 2.f - 1.f) * aspect;
-      float py = 1.f - (y + 0.5f) / sc->height * 2.f;
+      float px = ((x + 0.5f) / sc->width * 2.f - 1.f) * aspect * sc->view;
+      float py = (1.f - (y + 0.5f) / sc->height * 2.f) * sc->view;
       int hit = -1;
       float best = -INFINITY, n[3] = {0, 0, 0};
       for (int s = 0; s < sc->nspheres; ++s) {

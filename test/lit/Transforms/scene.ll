@@ -32,7 +32,7 @@ define float @other(float %x) {
   ret float %r
 }
 
-; BAD: fastpow: invalid fastpow pass parameter '{{.*}}bad.scene': scene file '{{.*}}bad.scene', line 2: unknown entry 'lamp' (expected base, material, image, ambient, light or sphere)
+; BAD: fastpow: invalid fastpow pass parameter '{{.*}}bad.scene': scene file '{{.*}}bad.scene', line 2: unknown entry 'lamp' (expected base, material, image, camera, ambient, light or sphere)
 ; MISSING: fastpow: invalid fastpow pass parameter '{{.*}}missing.scene': cannot read scene file
 
 declare float @llvm.pow.f32(float, float)
