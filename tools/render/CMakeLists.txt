@@ -2,6 +2,7 @@
 # build once in general and once per bundled scene, specialized to it by
 # -fast-specular-scene), linked into one program that renders both ways.
 find_package(PNG)
+find_program(FASTPOW_PYTHON NAMES python3 PATHS /usr/bin NO_DEFAULT_PATH)
 if(NOT PNG_FOUND)
   message(STATUS "Fastpow: no renderer (needs libpng-dev)")
   return()
