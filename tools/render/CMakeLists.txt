@@ -13,7 +13,7 @@ list(JOIN FASTPOW_CLANG_PLUGIN_FLAGS " " FASTPOW_CLANG_PLUGIN_FLAGS_STR)
 set(flags -O2 -I${dir})
 set(objs)
 fastpow_compile_kernel(OUTPUT ${out}/shade_libm.o SOURCE ${dir}/shade.c PREFIX libm
-  FLAGS ${flags} DEPENDS ${dir}/scene_abi.h)
+  FLAGS ${flags} DEPENDS ${dir}/scene_abi.h ${dir}/phong.h)
 fastpow_compile_kernel(OUTPUT ${out}/shade_fast.o SOURCE ${dir}/shade.c PREFIX fast
   FLAGS ${flags} -mllvm -fast-specular DEPENDS ${dir}/scene_abi.h)
 list(APPEND objs ${out}/shade_libm.o ${out}/shade_fast.o)
@@ -23,12 +23,12 @@ foreach(scene ball-s10 ball-s60 materials)
   set(file ${dir}/scenes/${scene}.scene)
   set(scene_flags ${flags} -mllvm -fast-specular -mllvm -fast-specular-scene=${file})
   fastpow_compile_kernel(OUTPUT ${out}/shade_${id}.o SOURCE ${dir}/shade.c PREFIX fast_${id}
-    FLAGS ${scene_flags} DEPENDS ${dir}/scene_abi.h ${file})
+    FLAGS ${scene_flags} DEPENDS ${dir}/scene_abi.h ${dir}/phong.h ${file})
   # The same compile's remarks: what each call site emits for this scene.
   list(JOIN scene_flags " " scene_flags_str)
   add_custom_command(OUTPUT ${out}/remarks_${id}.txt
     COMMAND ${CMAKE_COMMAND} -E env ${FASTPOW_TOOL_ENV} sh -c "${FASTPOW_CLANG} ${FASTPOW_CLANG_PLUGIN_FLAGS_STR} ${scene_flags_str} '-DKERNEL(n)=n' -Rpass=fastpow -S -o /dev/null ${dir}/shade.c 2> ${out}/remarks_${id}.txt"
-    DEPENDS ${dir}/shade.c ${dir}/scene_abi.h ${file} Fastpow VERBATIM)
+    DEPENDS ${dir}/shade.c ${dir}/scene_abi.h ${dir}/phong.h ${file} Fastpow VERBATIM)
   list(APPEND objs ${out}/shade_${id}.o ${out}/remarks_${id}.txt)
   string(APPEND scenes_inc "FASTPOW_SCENE(${id}, \"${scene}.scene\")\n")
 endforeach()

@@ -230,8 +230,10 @@ int main(int argc, char **argv) {
       std::ifstream R(Fast.Remarks);
       std::printf("%s: the fast build, specialized by -fast-specular-scene:\n", Name.c_str());
       for (std::string Line; std::getline(R, Line);)
-        if (Line.find("remark:") != std::string::npos)
-          std::printf("  %s\n", Line.substr(Line.find("shade.c")).c_str());
+        if (size_t At = Line.find(" remark:"); At != std::string::npos) {
+          size_t Slash = Line.rfind('/', At); // From the file's own name on.
+          std::printf("  %s\n", Line.substr(Slash == std::string::npos ? 0 : Slash + 1).c_str());
+        }
     }
   }
   std::printf("\n%s\nPSNR = 10 log10(255^2 / MSE) per channel, MSE over the pixels either "

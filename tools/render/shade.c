@@ -1,67 +1,18 @@
-/* The paper's experiment (Eq. 1): Phong shading of spheres, per light and
- * per channel, with per-pixel normals, into 8-bit RGB. Compiled twice by
- * clang in one build: plainly (pow) and with the plugin and -fast-specular
- * (KERNEL(name) gives each its prefix). The exponent comes from the
- * material at run time, so even an integer one (S = 10, S = 60) takes
- * Fastpow rather than a multiply chain. */
-#include "scene_abi.h"
-
+/* The paper's experiment on the CPU: every pixel through phong.h. Compiled
+ * twice by clang in one build: plainly (pow) and with the plugin and
+ * -fast-specular (KERNEL(name) gives each its prefix). The exponent comes
+ * from the material at run time, so even an integer one (S = 10, S = 60)
+ * takes Fastpow rather than a multiply chain. */
 #include <math.h>
 
-static float dot3(const float *a, const float *b) {
-  return a[0] * b[0] + a[1] * b[1] + a[2] * b[2];
-}
+#define FP_FUNC static inline
+#define FP_POW powf
+#include "phong.h"
 
 int KERNEL(render)(const struct fp_scene *sc, unsigned char *rgb) {
-  const float view[3] = {0.f, 0.f, 1.f}; /* Orthographic, looking down -z. */
   int shaded = 0;
-  float aspect = (float)sc->width / (float)sc->height;
   for (int y = 0; y < sc->height; ++y)
-    for (int x = 0; x < sc->width; ++x) {
-      float px = ((x + 0.5f) / sc->width * 2.f - 1.f) * aspect * sc->view;
-      float py = (1.f - (y + 0.5f) / sc->height * 2.f) * sc->view;
-      int hit = -1;
-      float best = -INFINITY, n[3] = {0, 0, 0};
-      for (int s = 0; s < sc->nspheres; ++s) {
-        const struct fp_sphere *sp = &sc->spheres[s];
-        float dx = px - sp->centre[0], dy = py - sp->centre[1];
-        float h = sp->radius * sp->radius - dx * dx - dy * dy;
-        if (h < 0.f)
-          continue;
-        float z = sp->centre[2] + sqrtf(h);
-        if (z > best) {
-          best = z, hit = s;
-          n[0] = dx / sp->radius, n[1] = dy / sp->radius;
-          n[2] = (z - sp->centre[2]) / sp->radius;
-        }
-      }
-      unsigned char *out = rgb + 3 * (y * sc->width + x);
-      if (hit < 0) {
-        out[0] = out[1] = out[2] = 0;
-        continue;
-      }
-      ++shaded;
-      const struct fp_material *m = &sc->materials[sc->spheres[hit].material];
-      float c[3];
-      for (int k = 0; k < 3; ++k)
-        c[k] = sc->ambient[k] * m->ka[k];
-      for (int l = 0; l < sc->nlights; ++l) {
-        const struct fp_light *li = &sc->lights[l];
-        float ndl = dot3(n, li->dir);
-        if (ndl <= 0.f)
-          continue;
-        /* R = 2 (N.L) N - L; the specular term is (R.V)^S, clamped from
-         * below only, as shading code writes it. */
-        float r[3] = {2.f * ndl * n[0] - li->dir[0], 2.f * ndl * n[1] - li->dir[1],
-                      2.f * ndl * n[2] - li->dir[2]};
-        float spec = powf(fmaxf(dot3(r, view), 0.f), m->shininess);
-        for (int k = 0; k < 3; ++k)
-          c[k] += li->color[k] * (m->kd[k] * ndl + m->ks[k] * spec);
-      }
-      for (int k = 0; k < 3; ++k) {
-        float v = c[k] < 1.f ? c[k] : 1.f;
-        out[k] = (unsigned char)(v * 255.f + 0.5f);
-      }
-    }
+    for (int x = 0; x < sc->width; ++x)
+      shaded += fp_shade_pixel(sc, x, y, rgb + 3 * (y * sc->width + x));
   return shaded;
 }
