@@ -85,10 +85,10 @@ std::string guardText(const Plan &Pl) {
     Checks.push_back("x <= 1");
   if (Pl.GuardNaN)
     Checks.push_back("x not NaN");
-  if (Pl.GuardExponent)
-    Checks.push_back(Pl.fixedPoint()                      ? "0 <= s < 256"
-                     : std::isinf(Pl.row().RuntimeLimit) ? "s >= 0"
-                     : "0 <= s < " + str(format("%g", Pl.row().RuntimeLimit)));
+  if (Pl.GuardExponent) {
+    double Limit = Pl.runtimeExponentLimit();
+    Checks.push_back(std::isinf(Limit) ? "s >= 0" : "0 <= s < " + str(format("%g", Limit)));
+  }
   return "guarded by " + join(Checks, ", ") + "; the original call otherwise";
 }
 

@@ -2,6 +2,7 @@
 
 #include "GPULibrary.h"
 #include "Compat.h"
+#include "PowCall.h"
 
 #include "llvm/ADT/STLExtras.h"
 #include "llvm/IR/Instructions.h"
@@ -18,7 +19,7 @@ PreservedAnalyses FastpowHoldGPULibraryPass::run(Module &M, ModuleAnalysisManage
   if (!compat::isGPU(M))
     return PreservedAnalyses::all();
   bool Changed = false;
-  for (const char *Name : {"__nv_powf", "__nv_fast_powf", "__nv_pow"}) {
+  for (const char *Name : libdevicePowNames()) {
     Function *F = M.getFunction(Name);
     if (!F || F->isDeclaration() || F->hasFnAttribute(Attribute::NoInline))
       continue;

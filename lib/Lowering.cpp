@@ -202,7 +202,7 @@ Value *emitGuardCondition(IRBuilderBase &B, const PowCall &P, const Plan &Pl) {
   if (Pl.GuardExponent) {
     // 0 <= s < the rung's limit (8.16 holds below 256; the polynomials take
     // any s, so only the sign is checked).
-    double Limit = Pl.fixedPoint() ? PaperCore.ExponentLimit : Pl.row().RuntimeLimit;
+    double Limit = Pl.runtimeExponentLimit();
     Value *S = B.CreateFreeze(P.exponent());
     if (S->getType()->isIntOrIntVectorTy()) {
       // Signed n, narrow types widened first so the limit fits.

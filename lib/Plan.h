@@ -62,6 +62,11 @@ struct Plan {
   /// The fixed-point core (the paper's rung and double calls).
   const Core &core() const { return Wide ? WideCore : PaperCore; }
   bool fixedPoint() const { return IsDouble || Rung == RungId::Paper; }
+  /// What the guard of a run-time exponent checks: 0 <= s < this (8.16
+  /// holds s below 256; inf: the sign only).
+  double runtimeExponentLimit() const {
+    return fixedPoint() ? PaperCore.ExponentLimit : row().RuntimeLimit;
+  }
   /// The bounds the remark quotes: the rung's (double calls, the paper's).
   /// (The total form runs on the fmul rung's segments, with its bound.)
   const fastpow::Rung &row() const {

@@ -121,13 +121,17 @@ SmallVector<RungId, NumRungs> candidateRungs(const FastpowOptions &Opts, bool Is
   for (const Rung &R : Rungs)
     if (Emittable(R) && withinBudget(R, Opts))
       Ids.push_back(R.Id);
-  if (Ids.empty())
+  if (Ids.empty()) {
+    const Rung *Best = &Rungs[0];
+    for (const Rung &R : Rungs)
+      if (Emittable(R) && R.MaxAbsError < Best->MaxAbsError)
+        Best = &R;
     Why = formatv("no rung meets the budget ({0}); the most accurate, '{1}', "
                   "guarantees max abs error {2}, max rel error {3}",
-                  budgetText(Opts), rung(RungId::Poly6).Name,
-                  number(rung(RungId::Poly6).MaxAbsError),
-                  number(rung(RungId::Poly6).MaxRelError))
+                  budgetText(Opts), Best->Name, number(Best->MaxAbsError),
+                  number(Best->MaxRelError))
               .str();
+  }
   return Ids;
 }
 
@@ -170,7 +174,7 @@ Decision planWithRung(const PowCall &P, Plan Pl, FPRange Base,
                              "the exponent is not a compile-time constant "
                              "(policy=leave)");
     // The scene's exponents settle the guard where they fit the rung.
-    double Limit = Pl.fixedPoint() ? PaperCore.ExponentLimit : Row.RuntimeLimit;
+    double Limit = Pl.runtimeExponentLimit();
     bool SceneFits = Sc && Sc->minExponent() >= 0 && Sc->maxExponent() < Limit &&
                      !P.hasIntegerExponent();
     if (TotalAllowed && !SceneFits)

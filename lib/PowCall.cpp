@@ -2,6 +2,7 @@
 
 #include "PowCall.h"
 
+#include "llvm/ADT/STLExtras.h"
 #include "llvm/Analysis/TargetLibraryInfo.h"
 #include "llvm/IR/Function.h"
 #include "llvm/IR/IntrinsicInst.h"
@@ -9,6 +10,10 @@
 using namespace llvm;
 
 namespace fastpow {
+
+static const char *const LibdevicePows[] = {"__nv_powf", "__nv_fast_powf", "__nv_pow"};
+
+ArrayRef<const char *> libdevicePowNames() { return LibdevicePows; }
 
 std::optional<PowCall> recognizePow(CallInst &CI) {
   Function *Callee = CI.getCalledFunction();
@@ -24,21 +29,25 @@ std::optional<PowCall> recognizePow(CallInst &CI) {
     const char *Name;
     bool BaseNonNegative;
   };
-  static const GPUPow GPUPows[] = {
-      {"__nv_powf", false},  {"__nv_fast_powf", false}, {"__nv_pow", false},
-      {"_Z3powff", false},   {"_Z3powdd", false},       {"_Z4powrff", true},
-      {"_Z4powrdd", true},   {"_Z11native_powrff", true}, {"_Z11native_powrdd", true}};
+  // OpenCL C's, mangled; powr and native_powr are defined for x >= 0 only.
+  static const GPUPow OpenCLPows[] = {
+      {"_Z3powff", false},  {"_Z3powdd", false},          {"_Z4powrff", true},
+      {"_Z4powrdd", true},  {"_Z11native_powrff", true}, {"_Z11native_powrdd", true}};
   Type *Ty = CI.getType();
   if (!Ty->isFloatingPointTy() || CI.getArgOperand(0)->getType() != Ty ||
       CI.getArgOperand(1)->getType() != Ty)
     return std::nullopt;
-  for (const GPUPow &G : GPUPows)
-    if (Name == G.Name) {
-      PowCall P{&CI, false, Name};
-      P.IsGPULibrary = true;
-      P.BaseNonNegative = G.BaseNonNegative;
-      return P;
-    }
+  auto GPULibrary = [&](bool BaseNonNegative) {
+    PowCall P{&CI, false, Name};
+    P.IsGPULibrary = true;
+    P.BaseNonNegative = BaseNonNegative;
+    return P;
+  };
+  if (is_contained(LibdevicePows, Name))
+    return GPULibrary(false);
+  for (const GPUPow &G : OpenCLPows)
+    if (Name == G.Name)
+      return GPULibrary(G.BaseNonNegative);
   return std::nullopt;
 }
 

@@ -9,6 +9,7 @@
 #ifndef FASTPOW_POWCALL_H
 #define FASTPOW_POWCALL_H
 
+#include "llvm/ADT/ArrayRef.h"
 #include "llvm/ADT/StringRef.h"
 #include "llvm/IR/Instructions.h"
 
@@ -40,6 +41,9 @@ struct PowCall {
 /// library's: libdevice's __nv_powf, __nv_fast_powf and __nv_pow, OpenCL's
 /// pow, powr and native_powr (float and double, in their mangled names).
 std::optional<PowCall> recognizePow(llvm::CallInst &CI);
+
+/// libdevice's pow functions (__nv_powf, __nv_fast_powf, __nv_pow).
+llvm::ArrayRef<const char *> libdevicePowNames();
 
 /// Why \p P must keep its exact semantics regardless of what the user opted
 /// into, or nullptr when it is the math function pow in a default FP
