@@ -283,6 +283,12 @@ FPRange RangeWalk::rangeOfIntrinsic(const IntrinsicInst *II,
     bool NaNPropagates = ID == Intrinsic::maximum || ID == Intrinsic::minimum;
     return minMaxRange(Arg(0), Arg(1), IsMax, NaNPropagates);
   }
+  if (ID == Intrinsic::fma || ID == Intrinsic::fmuladd) {
+    // a * b + c, rounded once or twice: the product's range rounded outward
+    // holds both (clang's default -ffp-contract=on makes x * k + c of this).
+    Type *Ty = II->getType();
+    return roundTo(arithmetic(roundTo(product(Arg(0), Arg(1)), Ty), Arg(2)), Ty);
+  }
   if (ID == Intrinsic::fabs) {
     FPRange A = Arg(0);
     FPRange R = A;

@@ -2,11 +2,13 @@
 # loads it, so it links no LLVM library itself.
 add_library(Fastpow MODULE
   BaseRange.cpp
+  CallCost.cpp
   ColdCalls.cpp
   FastpowPass.cpp
   Finalize.cpp
   FunctionOptIn.cpp
   GPULibrary.cpp
+  LoopChoice.cpp
   Lowering.cpp
   Options.cpp
   Planner.cpp

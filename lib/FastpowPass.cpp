@@ -87,7 +87,9 @@ std::string guardText(const Plan &Pl) {
     Checks.push_back("x not NaN");
   if (Pl.GuardExponent) {
     double Limit = Pl.runtimeExponentLimit();
-    Checks.push_back(std::isinf(Limit) ? "s >= 0" : "0 <= s < " + str(format("%g", Limit)));
+    StringRef Low = Pl.GuardExponentAtLeastOne ? "1" : "0";
+    Checks.push_back(std::isinf(Limit) ? ("s >= " + Low).str()
+                                       : (Low + " <= s < " + str(format("%g", Limit))).str());
   }
   return "guarded by " + join(Checks, ", ") + "; the original call otherwise";
 }
@@ -124,33 +126,6 @@ SmallVector<StringRef, 8> leftOut(const Plan &Pl) {
   return Pieces;
 }
 
-/// Headers of the system and the compiler (libstdc++'s cmath, clang's own):
-/// a remark there says nothing about the user's code.
-bool isSystemHeader(const DIFile *File) {
-  if (!File)
-    return false;
-  SmallString<128> Path = File->getFilename();
-  if (!Path.starts_with("/")) {
-    Path = File->getDirectory();
-    Path += "/";
-    Path += File->getFilename();
-  }
-  StringRef P = Path;
-  return P.starts_with("/usr/include/") || P.starts_with("/usr/lib/") ||
-         P.starts_with("/usr/local/include/");
-}
-
-/// Where a remark about \p I goes: its own location, or where it was
-/// inlined from, outward, until one lies in the user's code (std::pow's
-/// call, not the wrapper in cmath that made the call).
-DiagnosticLocation userLocation(const Instruction *I) {
-  const DILocation *L = I->getDebugLoc().get();
-  for (const DILocation *Outer = L; Outer; Outer = Outer->getInlinedAt())
-    if (!isSystemHeader(Outer->getFile()))
-      return DiagnosticLocation(DebugLoc(Outer));
-  return DiagnosticLocation(DebugLoc(L));
-}
-
 OptimizationRemark transformedRemark(const PowCall &P, const Plan &Pl, bool InLoop) {
   {
     OptimizationRemark R(DEBUG_TYPE, "Transformed", userLocation(P.Call),
@@ -181,10 +156,14 @@ OptimizationRemark transformedRemark(const PowCall &P, const Plan &Pl, bool InLo
     if (Pl.How == Strategy::Datapath || Pl.How == Strategy::Total)
       R << ". " << ore::NV("Instructions", Pl.Instructions) << " instructions; cost "
         << ore::NV("Cost", unsigned(Pl.FastCost)) << " against the call's "
-        << ore::NV("CallCost", unsigned(Pl.CallCost));
+        << ore::NV("CallCost", unsigned(Pl.CallCost)) << " on "
+        << ore::NV("CPUFamily", Pl.CostFamily);
     if (Pl.LatencyCosted)
       R << ", latency " << ore::NV("Latency", unsigned(Pl.FastLatency)) << " against "
         << ore::NV("CallLatency", unsigned(Pl.CallLatency));
+    if (Pl.OnlyIfVectorized)
+      R << "; kept only where the loop vectorizes (per vector lane it costs a "
+           "fraction), the call put back where the loop stays scalar";
     return R;
   }
 }
@@ -197,6 +176,33 @@ bool enabledFor(const Function &F, const FastpowOptions &Opts) {
 }
 
 } // namespace
+
+/// Headers of the system and the compiler (libstdc++'s cmath, clang's own):
+/// a remark there says nothing about the user's code.
+static bool isSystemHeader(const DIFile *File) {
+  if (!File)
+    return false;
+  SmallString<128> Path = File->getFilename();
+  if (!Path.starts_with("/")) {
+    Path = File->getDirectory();
+    Path += "/";
+    Path += File->getFilename();
+  }
+  StringRef P = Path;
+  return P.starts_with("/usr/include/") || P.starts_with("/usr/lib/") ||
+         P.starts_with("/usr/local/include/");
+}
+
+/// Where a remark about \p I goes: its own location, or where it was
+/// inlined from, outward, until one lies in the user's code (std::pow's
+/// call, not the wrapper in cmath that made the call).
+DiagnosticLocation userLocation(const Instruction *I) {
+  const DILocation *L = I->getDebugLoc().get();
+  for (const DILocation *Outer = L; Outer; Outer = Outer->getInlinedAt())
+    if (!isSystemHeader(Outer->getFile()))
+      return DiagnosticLocation(DebugLoc(Outer));
+  return DiagnosticLocation(DebugLoc(L));
+}
 
 PreservedAnalyses FastpowPass::run(Function &F, FunctionAnalysisManager &FAM) {
   if (!enabledFor(F, Opts))
@@ -230,9 +236,10 @@ PreservedAnalyses FastpowPass::run(Function &F, FunctionAnalysisManager &FAM) {
   RemarkQueue Local;
   RemarkQueue &Remarks = Shared ? *Shared : Local;
   auto &TTI = FAM.getResult<TargetIRAnalysis>(F);
+  bool OptedIn = functionOptIn(F) == OptIn::On;
   for (const PowCall &P : Calls) {
     bool InLoop = LI.getLoopFor(P.Call->getParent()) != nullptr;
-    Decision D = planPow(P, TLI, TTI, SQ, Opts, InLoop);
+    Decision D = planPow(P, TLI, TTI, SQ, Opts, InLoop, OptedIn);
     if (D.MissedName) {
       if (Opts.ReportMissed) {
         OptimizationRemarkMissed R(DEBUG_TYPE, D.MissedName, userLocation(P.Call),

@@ -3,6 +3,7 @@
 #include "Finalize.h"
 #include "GPULibrary.h"
 #include "ColdCalls.h"
+#include "LoopChoice.h"
 
 #include "llvm/ADT/SmallPtrSet.h"
 #include "llvm/Analysis/LoopInfo.h"
@@ -65,7 +66,9 @@ void markEmitted(Instruction &I) {
 }
 
 PreservedAnalyses FastpowFinalizePass::run(Module &M, ModuleAnalysisManager &MAM) {
-  bool Changed = expandColdCalls(M);
+  // Choices first: a call put back takes its guard's cold call with it.
+  bool Changed = resolveLoopChoices(M);
+  Changed |= expandColdCalls(M);
   Changed |= releaseGPULibraryPows(M);
   auto &FAM = MAM.getResult<FunctionAnalysisManagerModuleProxy>(M).getManager();
   for (Function &F : M) {

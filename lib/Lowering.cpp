@@ -7,6 +7,7 @@
 
 #include "Lowering.h"
 #include "ColdCalls.h"
+#include "LoopChoice.h"
 #include "Compat.h"
 #include "IRBuilderOps.h"
 
@@ -20,6 +21,7 @@
 #include "llvm/IR/Instructions.h"
 #include "llvm/IR/MDBuilder.h"
 #include "llvm/IR/Operator.h"
+#include "llvm/Support/FormatVariadic.h"
 #include "llvm/Transforms/Utils/BasicBlockUtils.h"
 #include "llvm/Transforms/Utils/Local.h"
 
@@ -214,7 +216,8 @@ Value *emitGuardCondition(IRBuilderBase &B, const PowCall &P, const Plan &Pl) {
         Checks.push_back(B.CreateICmpULT(S, ConstantInt::get(S->getType(), uint64_t(Limit))));
     } else {
       // Ordered: a NaN exponent takes the call.
-      Checks.push_back(B.CreateFCmpOGE(S, ConstantFP::get(S->getType(), 0.0)));
+      double Low = Pl.GuardExponentAtLeastOne ? 1.0 : 0.0;
+      Checks.push_back(B.CreateFCmpOGE(S, ConstantFP::get(S->getType(), Low)));
       if (!std::isinf(Limit))
         Checks.push_back(B.CreateFCmpOLT(S, ConstantFP::get(S->getType(), Limit)));
     }
@@ -265,6 +268,16 @@ LoweringCost loweringCost(const PowCall &P, const Plan &Pl,
   return Cost;
 }
 
+/// Why a choice puts the call back (LoopChoice.h).
+static std::string putBackReason(const Plan &Pl) {
+  return formatv("the loop did not vectorize, and the scalar sequence would cost {0} "
+                 "against the call's {1} on {2} (reciprocal throughput); it must be at "
+                 "least {3}x cheaper (min-gain)",
+                 int(std::lround(Pl.FastCost)), int(std::lround(Pl.CallCost)), Pl.CostFamily,
+                 Pl.MinGain)
+      .str();
+}
+
 static constexpr const char *ColdCallKind = "fastpow.cold";
 
 void markColdCall(CallInst &CI) {
@@ -292,6 +305,8 @@ void lowerPow(const PowCall &P, const Plan &Pl, bool InLoop) {
 
   if (!Pl.guarded()) {
     Value *Result = emitFastPath(B, P, Pl);
+    if (Pl.OnlyIfVectorized)
+      Result = wrapLoopChoice(B, *CI, Result, putBackReason(Pl));
     if (is_contained(Emitted, Result)) // Not x itself, for x^1.
       Result->takeName(CI);
     CI->replaceAllUsesWith(Result);
@@ -321,6 +336,11 @@ void lowerPow(const PowCall &P, const Plan &Pl, bool InLoop) {
   Phi->addIncoming(Fast, ThenTerm->getParent());
   Phi->addIncoming(CI, ElseTerm->getParent());
   Phi->takeName(CI);
+  if (Pl.OnlyIfVectorized) {
+    B.SetInsertPoint(Tail, Tail->getFirstInsertionPt());
+    Value *Choice = wrapLoopChoice(B, *CI, Phi, putBackReason(Pl));
+    Phi->replaceUsesWithIf(Choice, [&](Use &U) { return U.getUser() != Choice; });
+  }
 }
 
 } // namespace fastpow

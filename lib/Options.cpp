@@ -39,6 +39,14 @@ bool parseBudget(StringRef Text, double &Budget) {
   return true;
 }
 
+bool parseMinGain(StringRef Text, double &Gain) {
+  double D;
+  if (Text.getAsDouble(D) || !(D >= 0.5 && D <= 100))
+    return false;
+  Gain = D;
+  return true;
+}
+
 Expected<Scene> readScene(StringRef Path) {
   auto Buffer = MemoryBuffer::getFile(Path, /*IsText=*/true);
   if (!Buffer)
@@ -57,7 +65,8 @@ static Error invalid(StringRef Param, StringRef Why) {
       formatv("invalid fastpow pass parameter '{0}': {1} (expected "
               "policy=guard|total|leave, variant={2}, max-abs-error=E, "
               "max-rel-error=E, scene=FILE, double, no-double, max-chain=N, "
-              "opt-in-only, no-missed-remarks, no-cost-model)",
+              "min-gain=G, opt-in-only, no-missed-remarks, no-cost-model, "
+              "defer-loop-choice)",
               Param, Why, rungNames())
           .str(),
       inconvertibleErrorCode());
@@ -99,6 +108,13 @@ Expected<FastpowOptions> parseFastpowOptions(StringRef Params) {
       if (Param.getAsInteger(10, N) || N > 64)
         return invalid(Param, "not a number of multiplies in 0..64");
       Opts.MaxChainMultiplies = N;
+    } else if (Param.consume_front("min-gain=")) {
+      double Gain;
+      if (!parseMinGain(Param, Gain))
+        return invalid(Param, "not a speed-up in [0.5, 100]");
+      Opts.MinGain = Gain;
+    } else if (Param == "defer-loop-choice") {
+      Opts.DeferLoopChoice = true;
     } else if (Param == "double") {
       Opts.AllowDouble = true;
     } else if (Param == "no-double") {

@@ -42,6 +42,14 @@ struct FastpowOptions {
   bool OptInOnly = false;
   /// Leave a call where the replacement would cost more than the call.
   bool UseCostModel = true;
+  /// The margin: replace a call only where the emitted code is predicted at
+  /// least this much faster (CallCost.h). Unset: DefaultMinGain, and no
+  /// cost model at all in functions the user annotated FASTPOW_ENABLE.
+  std::optional<double> MinGain;
+  /// Take a scalar call in a loop that pays only vectorized on the
+  /// condition that the loop vectorizes, decided by fastpow-finalize after
+  /// the vectorizer (clang's pipeline; opt emits the sequence).
+  bool DeferLoopChoice = false;
   /// A scene file (fastpow/Scene.h): a promise about the calls whose
   /// exponent is run-time or one of the scene's, which then take the
   /// scene's base range and exponent range as facts.
@@ -57,7 +65,8 @@ struct FastpowOptions {
 /// Parses the parameters of -passes='fastpow<...>':
 ///   policy=guard|total|leave; variant=RUNG; max-abs-error=E;
 ///   max-rel-error=E; scene=FILE; double / no-double;
-///   max-chain=N; opt-in-only; no-missed-remarks; no-cost-model. Unknown or
+///   max-chain=N; min-gain=G; opt-in-only; no-missed-remarks; no-cost-model;
+///   defer-loop-choice. Unknown or
 ///   malformed parameters are an error.
 llvm::Expected<FastpowOptions> parseFastpowOptions(llvm::StringRef Params);
 
@@ -71,6 +80,9 @@ llvm::Expected<Scene> readScene(llvm::StringRef Path);
 
 /// An error budget in (0, 1]; false (and \p Budget unchanged) otherwise.
 bool parseBudget(llvm::StringRef Text, double &Budget);
+
+/// A margin in [0.5, 100]; false (and \p Gain unchanged) otherwise.
+bool parseMinGain(llvm::StringRef Text, double &Gain);
 
 } // namespace fastpow
 

@@ -46,6 +46,9 @@ struct Plan {
   bool GuardHigh = false;     // x <= 1
   bool GuardNaN = false;      // x is not NaN (when both bounds are proven)
   bool GuardExponent = false; // 0 <= s < the rung's RuntimeLimit, run-time s
+  /// The exponent guard's lower bound is 1, not 0: a select or phi can give
+  /// the exponent a constant below 1 (gamma), which keeps libm's exact value.
+  bool GuardExponentAtLeastOne = false;
 
   SiteFacts Facts;
   bool FromScene = false; // The scene file settled the base or exponent range.
@@ -58,6 +61,14 @@ struct Plan {
   // of dependent latencies, against the library call's.
   double FastLatency = 0, CallLatency = 0;
   bool LatencyCosted = false;
+  /// The margin the cost model asked for, and the CPU family whose call
+  /// cost it used (CallCost.h).
+  double MinGain = 1;
+  const char *CostFamily = "";
+  /// A scalar call in a loop whose sequence pays only once the loop
+  /// vectorizes: kept where the vectorizer widens it, and the call put back
+  /// where it does not (LoopChoice.h; clang's pipeline only).
+  bool OnlyIfVectorized = false;
 
   /// The fixed-point core (the paper's rung and double calls).
   const Core &core() const { return Wide ? WideCore : PaperCore; }

@@ -2,11 +2,13 @@
 
 #include "Planner.h"
 #include "BaseRange.h"
+#include "CallCost.h"
 #include "Compat.h"
 #include "Lowering.h"
 
 #include "fastpow/Scene.h"
 
+#include "llvm/ADT/SmallPtrSet.h"
 #include "llvm/ADT/StringExtras.h"
 #include "llvm/ADT/SmallString.h"
 #include "llvm/Support/Format.h"
@@ -41,6 +43,49 @@ std::optional<double> constantExponent(const Value *S) {
     return D.convertToDouble();
   }
   return std::nullopt;
+}
+
+/// What a run-time exponent can be, looking through selects and phis: the
+/// constants among the values it may take, and whether one of them is not a
+/// constant. (The optimizer sinks `c ? powf(x, 0.5f) : powf(x, 1/2.2f)` into
+/// one call on a select of the exponents.)
+struct ExponentArms {
+  SmallVector<double, 4> Constants;
+  bool HasRunTimeArm = false;
+
+  bool anyBelowOne() const {
+    return any_of(Constants, [](double C) { return C < 1; });
+  }
+  bool allBelowOne() const { return !HasRunTimeArm && all_of(Constants, [](double C) { return C < 1; }); }
+};
+
+ExponentArms exponentArms(const Value *S) {
+  ExponentArms Arms;
+  SmallPtrSet<const Value *, 16> Seen;
+  SmallVector<const Value *, 16> Work{S};
+  while (!Work.empty()) {
+    const Value *V = Work.pop_back_val();
+    if (!Seen.insert(V).second)
+      continue;
+    if (Seen.size() > 32) { // Too wide to follow: count it as run-time.
+      Arms.HasRunTimeArm = true;
+      break;
+    }
+    if (std::optional<double> C = constantExponent(V)) {
+      Arms.Constants.push_back(*C);
+    } else if (auto *Sel = dyn_cast<SelectInst>(V)) {
+      Work.push_back(Sel->getTrueValue());
+      Work.push_back(Sel->getFalseValue());
+    } else if (auto *Phi = dyn_cast<PHINode>(V)) {
+      for (const Value *In : Phi->incoming_values())
+        Work.push_back(In);
+    } else if (isa<FPExtInst>(V) || isa<FPTruncInst>(V)) {
+      Work.push_back(cast<Instruction>(V)->getOperand(0));
+    } else {
+      Arms.HasRunTimeArm = true;
+    }
+  }
+  return Arms;
 }
 
 std::string baseGaps(const FPRange &Base) {
@@ -139,15 +184,17 @@ SmallVector<RungId, NumRungs> candidateRungs(const FastpowOptions &Opts, bool Is
 /// the facts leave open, and which pieces do they settle. Under
 /// policy=total, what a guard would check goes to the branch-free form.
 Decision planWithRung(const PowCall &P, Plan Pl, FPRange Base,
-                      std::optional<double> S, const Scene *Sc, RungId R,
-                      const FastpowOptions &Opts,
+                      std::optional<double> S, bool KeepBelowOneExact,
+                      const Scene *Sc, RungId R, const FastpowOptions &Opts,
                       function_ref<Decision(const Plan &)> costedPlan) {
   Pl.Rung = R;
   const Rung &Row = Pl.row();
   // The total form has the fmul rung's bound; a budget below it keeps the
   // guarded datapath.
+  // (Nor does the total form keep an exponent below 1 exact.)
   bool TotalAllowed = Opts.Policy == MissingFactPolicy::Total && !Pl.IsDouble &&
-                      !P.hasIntegerExponent() && withinBudget(rung(RungId::Fmul), Opts);
+                      !P.hasIntegerExponent() && withinBudget(rung(RungId::Fmul), Opts) &&
+                      !KeepBelowOneExact;
 
   // The exponent must fit the rung: constants below its limit (256 for
   // double), run-time exponents behind a guard. (Beyond 65536 the segment
@@ -175,11 +222,12 @@ Decision planWithRung(const PowCall &P, Plan Pl, FPRange Base,
                              "(policy=leave)");
     // The scene's exponents settle the guard where they fit the rung.
     double Limit = Pl.runtimeExponentLimit();
-    bool SceneFits = Sc && Sc->minExponent() >= 0 && Sc->maxExponent() < Limit &&
-                     !P.hasIntegerExponent();
+    bool SceneFits = Sc && Sc->minExponent() >= (KeepBelowOneExact ? 1 : 0) &&
+                     Sc->maxExponent() < Limit && !P.hasIntegerExponent();
     if (TotalAllowed && !SceneFits)
       return costedPlan(planTotal(Pl, Base));
     Pl.GuardExponent = !SceneFits;
+    Pl.GuardExponentAtLeastOne = Pl.GuardExponent && KeepBelowOneExact;
   }
 
   // The base must be in [0, 1].
@@ -206,64 +254,102 @@ Decision planWithRung(const PowCall &P, Plan Pl, FPRange Base,
   // case stays: it is what keeps -0 safe, see saturate.)
   // (A scene's run-time exponents count when they are all >= 1.)
   bool SceneAtLeastOne = !S && !Pl.GuardExponent && Sc && Sc->minExponent() >= 1;
-  bool AtLeastOne = SceneAtLeastOne ||
+  bool AtLeastOne = SceneAtLeastOne || Pl.GuardExponentAtLeastOne ||
                     (S && (Pl.fixedPoint() ? Pl.Fixed >= (1u << 16) : float(*S) >= 1.0f));
   SiteFacts &F = Pl.Facts;
   F.BaseMayBeSubnormal = Base.mayBeSubnormal() && !AtLeastOne;
   F.BaseMayBeZero = Base.mayBeZero();
   F.BaseMayBeOne = Base.mayBeOne();
   // A positive constant is never 0 in the register; nor is a scene's.
-  F.ExponentMayBeZero = !S && !(Sc && !Pl.GuardExponent && Sc->minExponent() > 0);
+  F.ExponentMayBeZero = !S && !Pl.GuardExponentAtLeastOne &&
+                        !(Sc && !Pl.GuardExponent && Sc->minExponent() > 0);
   return costedPlan(Pl);
 }
 } // namespace
 
-double libmPowCost(const Type *Elt) { return Elt->isDoubleTy() ? 70 : 56; }
+/// What the cost model weighs a candidate against.
+struct CostContext {
+  bool InLoop = false;
+  bool Enforce = true;  // The cost model is on.
+  bool Defer = false;   // Loop choices are resolved after the vectorizer.
+  double MinGain = DefaultMinGain;
+};
 
-double libmPowLatency(const Type *Elt) { return Elt->isDoubleTy() ? 70 : 55; }
+static std::string costText(double Cost) { return std::to_string(int(std::lround(Cost))); }
 
-/// The cost model: the emitted code against the call it replaces. A call in
-/// a loop is costed per lane of the vector the loop vectorizer would use,
-/// since the sequence is what lets the loop vectorize at all.
+/// The cost model: the emitted code against the call it replaces, costed
+/// for the function's CPU family (CallCost.h), with a margin. A scalar call
+/// in a loop whose sequence pays only per vector lane is taken on the
+/// condition that the loop vectorizes (Plan::OnlyIfVectorized).
 static Decision costed(const PowCall &P, Plan Pl, const TargetTransformInfo &TTI,
-                       bool InLoop, bool Enforce) {
+                       const CostContext &Ctx) {
   Type *Ty = P.Call->getType();
+  Function &F = *P.Call->getFunction();
   unsigned Lanes = 1;
   if (auto *VT = dyn_cast<FixedVectorType>(Ty))
     Lanes = VT->getNumElements();
   LoweringCost Cost = loweringCost(P, Pl, TTI);
+  const CallCostRow &Row = callCostRow(F);
   Pl.FastCost = Cost.Throughput;
   Pl.Instructions = Cost.Instructions;
-  Pl.CallCost = libmPowCost(Ty->getScalarType()) * Lanes;
-  double Widening = 1;
-  if (InLoop && Lanes == 1) {
+  Pl.CallCost = libmPowCost(Row, Ty->getScalarType()) * Lanes;
+  Pl.MinGain = Ctx.MinGain;
+  Pl.CostFamily = Row.Family;
+  if (!Ctx.Enforce)
+    return Decision::take(Pl);
+  // -Oz: a call is the smallest code there is.
+  if (F.hasMinSize())
+    return Decision::leave("OptimizingForSize",
+                           "the function is optimized for size (minsize), and the "
+                           "replacement is " + std::to_string(Pl.Instructions) +
+                               " instructions against one call");
+  bool ScalarPays = Pl.FastCost * Ctx.MinGain <= Pl.CallCost && !F.hasOptSize();
+  std::string Costs = costText(Pl.FastCost) + " against the call's " + costText(Pl.CallCost) +
+                      " on " + Row.Family + " (reciprocal throughput";
+  std::string Margin = formatv("; it must be at least {0}x cheaper (min-gain)", number(Ctx.MinGain));
+  if (Ctx.InLoop && Lanes == 1 && !ScalarPays) {
+    // In a loop the sequence is what lets the loop vectorize: per lane of
+    // the vector register it costs a fraction.
     unsigned Bits = TTI.getRegisterBitWidth(TargetTransformInfo::RGK_FixedWidthVector)
                         .getFixedValue();
-    Widening = std::max(1u, Bits / Ty->getScalarSizeInBits());
+    double Widening = std::max(1u, Bits / Ty->getScalarSizeInBits());
+    if (Widening > 1 && Pl.FastCost / Widening * Ctx.MinGain <= Pl.CallCost) {
+      Pl.OnlyIfVectorized = Ctx.Defer;
+      return Decision::take(Pl);
+    }
+    return Decision::leave("NotCheaper", "the replacement would cost " + costText(Pl.FastCost) +
+                                             " (" + costText(Pl.FastCost / Widening) +
+                                             " per vector lane) against the call's " +
+                                             costText(Pl.CallCost) + " on " + Row.Family +
+                                             " (reciprocal throughput)" + Margin);
   }
-  if (Enforce && Pl.FastCost / Widening >= Pl.CallCost)
-    return Decision::leave(
-        "NotCheaper", "the replacement would cost " + std::to_string(int(Pl.FastCost)) +
-                          " against the call's " + std::to_string(int(Pl.CallCost)) +
-                          " (reciprocal throughput)");
+  if (Ctx.InLoop)
+    return ScalarPays ? Decision::take(Pl)
+                      : Decision::leave("NotCheaper", "the replacement would cost " + Costs + ")" +
+                                                          Margin);
+  if (F.hasOptSize())
+    return Decision::leave("OptimizingForSize",
+                           "the function is optimized for size (optsize), and outside a "
+                           "loop the replacement is " + std::to_string(Pl.Instructions) +
+                               " instructions against one call");
+  if (!ScalarPays)
+    return Decision::leave("NotCheaper", "the replacement would cost " + Costs + ")" + Margin);
   // Outside loops the result is waited for: the dependent chain counts too
-  // (the polynomial rungs' is long; a library call's is about 55 cycles).
-  if (!InLoop) {
-    Pl.LatencyCosted = true;
-    Pl.FastLatency = Cost.Latency;
-    Pl.CallLatency = libmPowLatency(Ty->getScalarType());
-    if (Enforce && Pl.FastLatency >= Pl.CallLatency)
-      return Decision::leave("NotCheaper",
-                             "the replacement's dependent chain would take " +
-                                 std::to_string(int(Pl.FastLatency)) + " cycles against the call's " +
-                                 std::to_string(int(Pl.CallLatency)) + " (latency)");
-  }
+  // (the polynomial rungs' is long; a library call's is about 64 cycles).
+  Pl.LatencyCosted = true;
+  Pl.FastLatency = Cost.Latency;
+  Pl.CallLatency = libmPowLatency(Row, Ty->getScalarType());
+  if (Pl.FastLatency * Ctx.MinGain > Pl.CallLatency)
+    return Decision::leave("NotCheaper", "the replacement's dependent chain would take " +
+                                             costText(Pl.FastLatency) + " cycles against the call's " +
+                                             costText(Pl.CallLatency) + " on " + Row.Family +
+                                             " (latency)" + Margin);
   return Decision::take(Pl);
 }
 
 Decision planPow(const PowCall &P, const TargetLibraryInfo &TLI,
                  const TargetTransformInfo &TTI, const SimplifyQuery &SQ,
-                 const FastpowOptions &Opts, bool InLoop) {
+                 const FastpowOptions &Opts, bool InLoop, bool OptedIn) {
   if (const char *Why = whyNotMathPow(P, TLI))
     return Decision::leave("NotMathPow", Why);
 
@@ -283,9 +369,14 @@ Decision planPow(const PowCall &P, const TargetLibraryInfo &TLI,
 
   Plan Pl;
   Pl.IsDouble = Elt->isDoubleTy();
-  auto costedPlan = [&](const Plan &Candidate) {
-    return costed(P, Candidate, TTI, InLoop, Opts.UseCostModel);
-  };
+  CostContext Ctx;
+  Ctx.InLoop = InLoop;
+  // In a function the user annotated FASTPOW_ENABLE the user has decided:
+  // no margin applies unless one is given.
+  Ctx.Enforce = Opts.UseCostModel && !(OptedIn && !Opts.MinGain);
+  Ctx.Defer = Opts.DeferLoopChoice;
+  Ctx.MinGain = Opts.MinGain.value_or(DefaultMinGain);
+  auto costedPlan = [&](const Plan &Candidate) { return costed(P, Candidate, TTI, Ctx); };
   FastMathFlags FMF = cast<FPMathOperator>(P.Call)->getFastMathFlags();
 
   // Exponents that need no approximation at all.
@@ -319,6 +410,21 @@ Decision planPow(const PowCall &P, const TargetLibraryInfo &TLI,
                 "transform it",
                 number(*S))
             .str());
+
+  // The same for every constant a select or phi can give the exponent: all
+  // below 1, the call is left; some, those arms stay exact behind s >= 1.
+  bool KeepBelowOneExact = false;
+  if (!S && !Opts.hasBudget() && !P.hasIntegerExponent()) {
+    ExponentArms Arms = exponentArms(P.exponent());
+    if (!Arms.Constants.empty() && Arms.allBelowOne())
+      return Decision::leave(
+          "NotSpecular",
+          "every exponent a select or phi gives this call is below 1 (gamma or "
+          "tone mapping, not a specular exponent); give an error budget "
+          "(-fast-specular-max-abs-error=E, fastpow<max-abs-error=E>) to "
+          "transform it");
+    KeepBelowOneExact = Arms.anyBelowOne();
+  }
 
   // Past this point double calls would be computed in single precision.
   if (Pl.IsDouble && !Opts.AllowDouble && !FMF.approxFunc())
@@ -354,7 +460,7 @@ Decision planPow(const PowCall &P, const TargetLibraryInfo &TLI,
     return Decision::leave("NoRungWithinBudget", NoRungWhy);
   std::optional<Decision> Best, FirstLeft;
   for (RungId R : Candidates) {
-    Decision D = planWithRung(P, Pl, Base, S, Sc, R, Opts, costedPlan);
+    Decision D = planWithRung(P, Pl, Base, S, KeepBelowOneExact, Sc, R, Opts, costedPlan);
     if (D.MissedName) {
       if (!FirstLeft)
         FirstLeft = std::move(D);

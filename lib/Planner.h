@@ -16,17 +16,11 @@ namespace fastpow {
 /// them: is it the math pow, is the type one we compute, what is the
 /// exponent, what do the facts say of the base, and what the policy does
 /// with what they leave open.
+/// \p OptedIn: the function is annotated FASTPOW_ENABLE, so the user, not
+/// the cost model, decides (unless a min-gain is given).
 Decision planPow(const PowCall &P, const llvm::TargetLibraryInfo &TLI,
                  const llvm::TargetTransformInfo &TTI, const llvm::SimplifyQuery &SQ,
-                 const FastpowOptions &Opts, bool InLoop);
-
-/// What a library pow costs per element, in TargetTransformInfo's
-/// reciprocal-throughput units (see docs/DESIGN.md for the calibration).
-double libmPowCost(const llvm::Type *Elt);
-
-/// Its latency in cycles, where its result is waited for (glibc's powf
-/// measured 21 ns a call in a dependent chain at 2.6 GHz).
-double libmPowLatency(const llvm::Type *Elt);
+                 const FastpowOptions &Opts, bool InLoop, bool OptedIn);
 
 } // namespace fastpow
 

@@ -19,6 +19,7 @@
 //
 //===----------------------------------------------------------------------===//
 
+#include "CallCost.h"
 #include "ColdCalls.h"
 #include "Compat.h"
 #include "FastpowPass.h"
@@ -48,6 +49,16 @@ struct BudgetParser : cl::parser<double> {
   bool parse(cl::Option &O, StringRef Name, StringRef Arg, double &Value) {
     if (!parseBudget(Arg, Value))
       return O.error("'" + Arg + "' is not an error bound in (0, 1]");
+    return false;
+  }
+};
+
+/// A margin on the command line: a speed-up in [0.5, 100], or an error.
+struct MinGainParser : cl::parser<double> {
+  using cl::parser<double>::parser;
+  bool parse(cl::Option &O, StringRef Name, StringRef Arg, double &Value) {
+    if (!parseMinGain(Arg, Value))
+      return O.error("'" + Arg + "' is not a speed-up in [0.5, 100]");
     return false;
   }
 };
@@ -105,6 +116,13 @@ struct CommandLine {
       "fast-specular-cost-model", cl::init(true),
       cl::desc("Leave a call where the replacement would cost more than the "
                "call on this target (default on)")};
+
+  cl::opt<double, false, MinGainParser> MinGain{
+      "fast-specular-min-gain", cl::init(DefaultMinGain), cl::value_desc("G"),
+      cl::desc("Replace a call only where the cost model predicts the emitted code "
+               "at least G times faster than the call on the target CPU (default "
+               "1.25; in functions annotated FASTPOW_ENABLE the user decides: no "
+               "cost model unless this is given)")};
 
   cl::opt<bool> AllowDouble{
       "fast-specular-double", cl::init(false),
@@ -174,6 +192,11 @@ static FastpowOptions pipelineOptions(bool Late) {
   Opts.MaxRelError = CL.MaxRelError;
   Opts.AllowDouble = CL.AllowDouble;
   Opts.UseCostModel = CL.CostModel;
+  if (CL.MinGain.getNumOccurrences())
+    Opts.MinGain = CL.MinGain.getValue();
+  // After the vectorizer fastpow-finalize puts back the calls whose loops
+  // stayed scalar (LoopChoice.h).
+  Opts.DeferLoopChoice = true;
   Opts.MaxChainMultiplies = CL.MaxChain;
   Opts.OptInOnly = !CL.FastSpecular;
   Opts.ReportMissed = Late;

@@ -24,6 +24,10 @@
 
 namespace fastpow {
 
+/// Where a remark about \p I goes: its own location, or where it was
+/// inlined from, outward, until one lies outside the system's headers.
+llvm::DiagnosticLocation userLocation(const llvm::Instruction *I);
+
 class RemarkQueue {
 public:
   /// \p Call tells apart calls without a location, which never merge.

@@ -9,6 +9,7 @@
 
 #include <benchmark/benchmark.h>
 
+#include <cmath>
 #include <cstdio>
 #include <map>
 #include <random>
@@ -22,6 +23,17 @@ struct hit {
   float ndotl, ndoth;
   const material *m;
 };
+// rows_cxx.cpp's.
+struct Vec3 {
+  float X, Y, Z;
+};
+struct Material {
+  float Kd, Ks, Shininess;
+};
+struct Hit {
+  Vec3 Normal, Light, Half;
+  const Material *M;
+};
 
 extern "C" {
 #define ROWS(P)                                                                \
@@ -31,10 +43,11 @@ extern "C" {
   void P##_per_element(float *, const float *, const int *, const float *, int); \
   void P##_integer(float *, const float *, int);                               \
   void P##_unknown(float *, const float *, int);                               \
-  void P##_ray_tracer(float *, const hit *, int);
+  void P##_ray_tracer(float *, const hit *, int);                              \
+  void P##_cxx_hits(float *, const Hit *, int);
 #define FLAGSETS(X, B)                                                         \
   X(B##_O3) X(B##_O3_novec) X(B##_native) X(B##_native_novec) X(B##_fastmath)  \
-  X(B##_fastmath_novec)
+  X(B##_fastmath_novec) X(B##_Os)
 FLAGSETS(ROWS, libm)
 FLAGSETS(ROWS, fast)
 FLAGSETS(ROWS, total)
@@ -52,15 +65,16 @@ struct Build {
   void (*Integer)(float *, const float *, int);
   void (*Unknown)(float *, const float *, int);
   void (*RayTracer)(float *, const hit *, int);
+  void (*CxxHits)(float *, const Hit *, int);
 };
 #define BUILD(P)                                                               \
   Build{P##_clamped, P##_invariant, P##_below_only, P##_per_element,           \
-        P##_integer, P##_unknown, P##_ray_tracer},
+        P##_integer, P##_unknown, P##_ray_tracer, P##_cxx_hits},
 
 const char *const FlagSets[] = {"-O3", "-O3 novec", "-O3 -march=native",
                                 "-O3 -march=native novec",
                                 "-O3 -march=native -ffast-math",
-                                "-O3 -march=native -ffast-math novec"};
+                                "-O3 -march=native -ffast-math novec", "-Os"};
 const Build LibmBuilds[] = {FLAGSETS(BUILD, libm)};
 const Build FastBuilds[] = {FLAGSETS(BUILD, fast)};
 const Build TotalBuilds[] = {FLAGSETS(BUILD, total)};
@@ -69,10 +83,13 @@ struct Inputs {
   std::vector<float> Unit, Mixed, Out;
   std::vector<int> Mat;
   std::vector<hit> Hits;
+  std::vector<Hit> CxxHits;
   const float Shininess[8] = {6.35f, 10.5f, 23.7f, 47.3f, 60.0f, 128.0f, 200.5f, 1425.0f};
   const material Materials[4] = {{0.6f, 0.4f, 10.5f}, {0.5f, 0.5f, 47.3f},
                                  {0.3f, 0.7f, 255.9f}, {0.1f, 0.9f, 1425.0f}};
-  Inputs() : Unit(N), Mixed(N), Out(N), Mat(N), Hits(N) {
+  const Material CxxMaterials[4] = {{0.6f, 0.4f, 10.5f}, {0.5f, 0.5f, 47.3f},
+                                    {0.3f, 0.7f, 255.9f}, {0.1f, 0.9f, 1425.0f}};
+  Inputs() : Unit(N), Mixed(N), Out(N), Mat(N), Hits(N), CxxHits(N) {
     std::mt19937 Rng(1);
     std::uniform_real_distribution<float> U(0.0f, 1.0f), M(-0.2f, 1.2f), D(-0.3f, 1.0f);
     for (int I = 0; I < N; ++I) {
@@ -81,6 +98,14 @@ struct Inputs {
       Mat[I] = int(Rng() % 8);
       Hits[I] = {D(Rng), D(Rng), &Materials[Rng() % 4]};
     }
+    // Unit normals, light and half vectors: the dots fall in [-1, 1].
+    auto unit = [&] {
+      Vec3 V{M(Rng) - 0.5f, M(Rng) - 0.5f, M(Rng)};
+      float Len = std::sqrt(V.X * V.X + V.Y * V.Y + V.Z * V.Z);
+      return Vec3{V.X / Len, V.Y / Len, V.Z / Len};
+    };
+    for (Hit &H : CxxHits)
+      H = {unit(), unit(), unit(), &CxxMaterials[Rng() % 4]};
   }
 };
 Inputs &inputs() {
@@ -111,6 +136,8 @@ const Row Rows[] = {
      [](const Build &B, Inputs &I) { B.Unknown(I.Out.data(), I.Mixed.data(), N); }},
     {"ray_tracer", "one hit at a time, material exponent",
      [](const Build &B, Inputs &I) { B.RayTracer(I.Out.data(), I.Hits.data(), N); }},
+    {"cxx_hits", "C++: std::pow(std::max(0.f, dot(n, h)), material exponent), one hit at a time",
+     [](const Build &B, Inputs &I) { B.CxxHits(I.Out.data(), I.CxxHits.data(), N); }},
 };
 
 std::string benchName(const Row &R, int Set, const char *Build) {

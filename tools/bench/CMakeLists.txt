@@ -1,16 +1,17 @@
 # The benchmark: rows.c compiled by clang under each flag set, plainly
 # ("libm"), with -fast-specular ("fast") and with -fast-specular-policy=total
-# ("total"), all linked into one binary that times them in the same run.
+# ("total"), all linked into one binary that times them in the same run;
+# rows_cxx.cpp, a C++ per-hit shader, likewise.
 find_package(benchmark REQUIRED)
-set(src ${CMAKE_CURRENT_SOURCE_DIR}/rows.c)
 set(objs)
-set(flagsets O3 O3_novec native native_novec fastmath fastmath_novec)
+set(flagsets O3 O3_novec native native_novec fastmath fastmath_novec Os)
 set(flags_O3 -O3)
 set(flags_O3_novec -O3 -fno-vectorize -fno-slp-vectorize)
 set(flags_native -O3 -march=native)
 set(flags_native_novec -O3 -march=native -fno-vectorize -fno-slp-vectorize)
 set(flags_fastmath -O3 -march=native -ffast-math)
 set(flags_fastmath_novec -O3 -march=native -ffast-math -fno-vectorize -fno-slp-vectorize)
+set(flags_Os -Os)
 foreach(set ${flagsets})
   foreach(build libm fast total)
     set(flags ${flags_${set}})
@@ -20,9 +21,13 @@ foreach(set ${flagsets})
     if(build STREQUAL "total")
       list(APPEND flags -mllvm -fast-specular-policy=total)
     endif()
-    set(obj ${CMAKE_CURRENT_BINARY_DIR}/rows_${build}_${set}.o)
-    fastpow_compile_kernel(OUTPUT ${obj} SOURCE ${src} PREFIX ${build}_${set} FLAGS ${flags})
-    list(APPEND objs ${obj})
+    foreach(src rows.c rows_cxx.cpp)
+      get_filename_component(stem ${src} NAME_WE)
+      set(obj ${CMAKE_CURRENT_BINARY_DIR}/${stem}_${build}_${set}.o)
+      fastpow_compile_kernel(OUTPUT ${obj} SOURCE ${CMAKE_CURRENT_SOURCE_DIR}/${src}
+                             PREFIX ${build}_${set} FLAGS ${flags})
+      list(APPEND objs ${obj})
+    endforeach()
   endforeach()
 endforeach()
 add_executable(fastpow_bench Bench.cpp ${objs})

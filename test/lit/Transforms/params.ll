@@ -11,8 +11,13 @@
 ; RUN: not %fastpow-opt -fast-specular-variant=poly9 -passes=fastpow -disable-output %s 2>&1 | FileCheck %s --check-prefix=VARIANT-OPTION
 ; RUN: %fastpow-opt -passes='fastpow<policy=total;double;max-chain=3;no-missed-remarks;no-cost-model>' -disable-output %s
 ; RUN: %fastpow-opt -passes='fastpow<variant=poly5;max-abs-error=1e-4;max-rel-error=0.5>' -disable-output %s
+; RUN: not %fastpow-opt -passes='fastpow<min-gain=0>' -disable-output %s 2>&1 | FileCheck %s --check-prefix=GAIN
+; RUN: not %fastpow-opt -fast-specular-min-gain=fast -passes=fastpow -disable-output %s 2>&1 | FileCheck %s --check-prefix=GAIN-OPTION
+; RUN: %fastpow-opt -passes='fastpow<min-gain=1.5;defer-loop-choice>' -disable-output %s
 
-; POLICY:  fastpow: invalid fastpow pass parameter 'bogus': unknown policy (expected policy=guard|total|leave, variant=paper|fmul|poly3|poly4|poly5|poly6|hw, max-abs-error=E, max-rel-error=E, scene=FILE, double, no-double, max-chain=N, opt-in-only, no-missed-remarks, no-cost-model)
+; POLICY:  fastpow: invalid fastpow pass parameter 'bogus': unknown policy (expected policy=guard|total|leave, variant=paper|fmul|poly3|poly4|poly5|poly6|hw, max-abs-error=E, max-rel-error=E, scene=FILE, double, no-double, max-chain=N, min-gain=G, opt-in-only, no-missed-remarks, no-cost-model, defer-loop-choice)
+; GAIN:    fastpow: invalid fastpow pass parameter '0': not a speed-up in [0.5, 100]
+; GAIN-OPTION: for the --fast-specular-min-gain option: 'fast' is not a speed-up in [0.5, 100]
 ; CHAIN:   fastpow: invalid fastpow pass parameter 'x': not a number of multiplies in 0..64
 ; UNKNOWN: fastpow: invalid fastpow pass parameter 'frobnicate': unknown parameter
 ; The plugin's line comes first; LLVM's own "unknown pass name" follows it.

@@ -1,7 +1,7 @@
 ; (The paper's core, variant=paper: fmul.ll has the default core's forms.)
 ; llvm.powi: constant exponents beyond a short chain take the datapath with
 ; n << 16; run-time ones are range-checked (unsigned n < 256).
-; RUN: %fastpow-opt -passes='fastpow<variant=paper>' -S %s | FileCheck %s
+; RUN: %fastpow-opt -passes='fastpow<variant=paper;min-gain=0.5>' -S %s | FileCheck %s
 
 ; CHECK-LABEL: @const255(
 ; CHECK:       mul nuw i64 %{{.*}}, 16711680

@@ -1,9 +1,13 @@
 // The clang path: -fpass-plugin plus -mllvm -fast-specular. Without the flag
-// the plugin changes nothing.
-// RUN: %clang-fastpow -O2 -mllvm -fast-specular -S -emit-llvm -o - %s | FileCheck %s --check-prefix=FAST
+// the plugin changes nothing. These calls are in straight-line code, where on
+// baseline x86-64 the sequence does not clear the cost model's margin
+// (CallCost.h, cost.ll): min-gain=0.5 lets through what this test is about,
+// and the DEFAULT run shows the default keeping the call.
+// RUN: %clang-fastpow -O2 -mllvm -fast-specular -Rpass-missed=fastpow -S -o /dev/null %s 2>&1 | FileCheck %s --check-prefix=DEFAULT
+// RUN: %clang-fastpow -O2 -mllvm -fast-specular -mllvm -fast-specular-min-gain=0.5 -S -emit-llvm -o - %s | FileCheck %s --check-prefix=FAST
 // RUN: %clang-fastpow -O2 -S -emit-llvm -o - %s | FileCheck %s --check-prefix=OFF
-// RUN: %clang-fastpow -O2 -mllvm -fast-specular -Rpass=fastpow -Rpass-missed=fastpow -S -o /dev/null %s 2>&1 | FileCheck %s --check-prefix=REMARK
-// RUN: %clang-fastpow -O0 -mllvm -fast-specular -Rpass-missed=fastpow -S -emit-llvm -o - %s 2>&1 | FileCheck %s --check-prefix=O0
+// RUN: %clang-fastpow -O2 -mllvm -fast-specular -mllvm -fast-specular-min-gain=0.5 -Rpass=fastpow -Rpass-missed=fastpow -S -o /dev/null %s 2>&1 | FileCheck %s --check-prefix=REMARK
+// RUN: %clang-fastpow -O0 -mllvm -fast-specular -mllvm -fast-specular-min-gain=0.5 -Rpass-missed=fastpow -S -emit-llvm -o - %s 2>&1 | FileCheck %s --check-prefix=O0
 
 #include <math.h>
 
@@ -14,8 +18,9 @@
 // FAST:       ret float
 // OFF-LABEL:  @spec(
 // OFF:        call float @powf(
-// REMARK:     fast-specular.c:[[@LINE+3]]:10: remark: replaced 'powf' (lowering inline-fmul
-// O0:         fast-specular.c:[[@LINE+2]]:10: remark: left 'powf' alone: the function is optnone
+// REMARK:     fast-specular.c:[[@LINE+4]]:10: remark: replaced 'powf' (lowering inline-fmul
+// O0:         fast-specular.c:[[@LINE+3]]:10: remark: left 'powf' alone: the function is optnone
+// DEFAULT:    fast-specular.c:[[@LINE+2]]:10: remark: left 'powf' alone: the replacement would cost {{[0-9]+}} against the call's 38 on x86-64 (AMD and Intel) (reciprocal throughput); it must be at least 1.25x cheaper (min-gain)
 float spec(float d) {
   return powf(fmaxf(fminf(d, 1.f), 0.f), 6.35f);
 }

@@ -1,4 +1,7 @@
-// Per-function control from source, with and without -fast-specular.
+// Per-function control from source, with and without -fast-specular. In a
+// FASTPOW_ENABLE function the user has decided: the cost model, which keeps
+// straight-line calls on baseline x86-64 (they do not pay on every CPU),
+// does not veto there.
 // RUN: %clang-fastpow -I%fastpow-include -O2 -S -emit-llvm -o - %s | FileCheck %s --check-prefix=PLUGIN
 // RUN: %clang-fastpow -I%fastpow-include -O2 -mllvm -fast-specular -S -emit-llvm -o - %s | FileCheck %s --check-prefix=FLAG
 
@@ -22,5 +25,5 @@ FASTPOW_DISABLE float opted_out(float d) { return powf(clamp01(d), 47.3f); }
 // PLUGIN-LABEL: @plain(
 // PLUGIN:       call float @powf
 // FLAG-LABEL:   @plain(
-// FLAG-NOT:     call {{.*}}@powf
+// FLAG:         call float @powf
 float plain(float d) { return powf(clamp01(d), 47.3f); }

@@ -1,7 +1,7 @@
 // C++ as shading code writes it: std::pow reaches IR through libstdc++'s
 // inline wrapper and is seen after inlining; -ffast-math's flags are kept.
-// RUN: %clang-fastpow -x c++ -O2 -mllvm -fast-specular -Rpass=fastpow -Rpass-missed=fastpow -S -o /dev/null %s 2>&1 | FileCheck %s
-// RUN: %clang-fastpow -x c++ -O2 -ffast-math -mllvm -fast-specular -Rpass=fastpow -S -o /dev/null %s 2>&1 | FileCheck %s --check-prefix=FASTMATH
+// RUN: %clang-fastpow -x c++ -O2 -mllvm -fast-specular -mllvm -fast-specular-min-gain=0.5 -Rpass=fastpow -Rpass-missed=fastpow -S -o /dev/null %s 2>&1 | FileCheck %s
+// RUN: %clang-fastpow -x c++ -O2 -ffast-math -mllvm -fast-specular -mllvm -fast-specular-min-gain=0.5 -Rpass=fastpow -S -o /dev/null %s 2>&1 | FileCheck %s --check-prefix=FASTMATH
 
 #include <algorithm>
 #include <cmath>

@@ -1,0 +1,56 @@
+//===- lib/CallCost.h - What the library pow costs, per CPU family -*- C++ -*-===//
+//
+// The cost model compares the emitted code's TargetTransformInfo cost (which
+// follows the target CPU's features) with the call it replaces. The call's
+// side must follow the CPU too: glibc's powf is as fast as the scalar
+// sequence on AMD Zen 5 and clearly slower on Intel, so one figure taken from
+// one CPU predicts a gain on the other that is not there.
+//
+//===----------------------------------------------------------------------===//
+
+#ifndef FASTPOW_CALLCOST_H
+#define FASTPOW_CALLCOST_H
+
+#include "llvm/ADT/StringRef.h"
+
+namespace llvm {
+class Function;
+class Type;
+} // namespace llvm
+
+namespace fastpow {
+
+/// A CPU family's figures for one library powf call, in the units the
+/// sequence is costed in: TargetTransformInfo's reciprocal throughput for
+/// the throughput (calibrated by timing the scalar sequence against glibc's
+/// powf on that family), and cycles for the latency (llvm-mca's dependent
+/// chain through glibc's __powf_fma, call and return included).
+struct CallCostRow {
+  const char *Family;
+  double Throughput, Latency;
+  /// llvm-mca -mcpu=<Mcpu> on glibc 2.36's __powf_fma fall-through path:
+  /// block reciprocal throughput and dependent-chain cycles. Quoted in
+  /// remarks and docs beside the calibrated figure.
+  const char *Mcpu;
+  double McaThroughput, McaLatency;
+};
+
+/// The row for \p F's target CPU ("target-cpu", then "tune-cpu"): Zen for
+/// AMD CPUs, Intel for Intel's, and for a generic x86-64 build (which runs
+/// on both) the lower figures of the two, so a call is only replaced where
+/// it pays on every CPU. Other targets keep the uncalibrated generic row.
+const CallCostRow &callCostRow(const llvm::Function &F);
+
+/// The library call's throughput cost per element of \p Elt (double pow
+/// costs 1.25x float's) and its latency.
+double libmPowCost(const CallCostRow &Row, const llvm::Type *Elt);
+double libmPowLatency(const CallCostRow &Row, const llvm::Type *Elt);
+
+/// The default margin: a call is replaced only where the model predicts the
+/// emitted code at least this much faster, which clears the model's own
+/// error (its calibrations move by about 10% between runs and machines).
+constexpr double DefaultMinGain = 1.25;
+
+} // namespace fastpow
+
+#endif // FASTPOW_CALLCOST_H

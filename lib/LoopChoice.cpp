@@ -1,0 +1,226 @@
+//===- lib/LoopChoice.cpp - Sequences that pay only vectorized -------------===//
+
+#include "LoopChoice.h"
+#include "Lowering.h"
+#include "Remarks.h"
+
+#include "llvm/ADT/SmallPtrSet.h"
+#include "llvm/ADT/SmallVector.h"
+#include "llvm/Analysis/OptimizationRemarkEmitter.h"
+#include "llvm/IR/IRBuilder.h"
+#include "llvm/IR/Instructions.h"
+#include "llvm/IR/Module.h"
+#include "llvm/Transforms/Utils/BasicBlockUtils.h"
+#include "llvm/Transforms/Utils/Local.h"
+
+using namespace llvm;
+
+namespace fastpow {
+namespace {
+
+constexpr const char *ChoiceAttr = "fastpow-choice";            // = the remark's reason
+constexpr const char *VariantAttr = "fastpow-choice-variant";   // = wrapper name
+constexpr unsigned VectorWidths[] = {2, 4, 8, 16, 32};
+
+/// The wrapper: (fast, the call's arguments...) -> the original call.
+Function *createChoiceWrapper(CallInst &Call, Type *FastTy, StringRef Why) {
+  Module &M = *Call.getModule();
+  SmallVector<Type *, 4> Params{FastTy};
+  for (Value *A : Call.args())
+    Params.push_back(A->getType());
+  auto *FT = FunctionType::get(Call.getType(), Params, false);
+  Function *W = Function::Create(FT, GlobalValue::InternalLinkage,
+                                 "fastpow.choice." + Call.getCalledFunction()->getName(), M);
+  W->addFnAttr(Attribute::NoInline);
+  W->addFnAttr(ChoiceAttr, Why);
+  // As the cold wrapper: the vectorizer widens no call that writes memory,
+  // and the library's pow writes only errno (see ColdCalls.cpp).
+  W->setDoesNotAccessMemory();
+  W->setDoesNotThrow();
+  W->setWillReturn();
+  BasicBlock *Body = BasicBlock::Create(M.getContext(), "", W);
+  auto *Inner = cast<CallInst>(Call.clone());
+  for (unsigned I = 0; I < Call.arg_size(); ++I)
+    Inner->setArgOperand(I, W->getArg(I + 1));
+  Inner->setDebugLoc(DebugLoc()); // The wrapper has no subprogram.
+  Inner->setMetadata("fastpow.widen", nullptr);
+  markColdCall(*Inner); // The pass never transforms it again.
+  Inner->insertInto(Body, Body->end());
+  ReturnInst::Create(M.getContext(), Inner, Body);
+  return W;
+}
+
+/// Declares the wrapper's unmasked vector variants; returns their VFABI
+/// mappings (_ZGV_LLVM_N<VF><v per argument>_<wrapper>(<variant>)).
+std::string declareVariants(Function &W) {
+  Module &M = *W.getParent();
+  FunctionType *FT = W.getFunctionType();
+  std::string Mappings;
+  for (unsigned VF : VectorWidths) {
+    SmallVector<Type *, 4> Params;
+    for (Type *T : FT->params())
+      Params.push_back(FixedVectorType::get(T, VF));
+    auto *VT = FunctionType::get(FixedVectorType::get(FT->getReturnType(), VF), Params, false);
+    Function *V = Function::Create(VT, GlobalValue::ExternalLinkage,
+                                   W.getName() + ".N" + Twine(VF), M);
+    V->addFnAttr(VariantAttr, W.getName());
+    V->setDoesNotAccessMemory();
+    V->setDoesNotThrow();
+    V->setWillReturn();
+    if (!Mappings.empty())
+      Mappings += ",";
+    Mappings += "_ZGV_LLVM_N" + std::to_string(VF) + std::string(FT->getNumParams(), 'v') +
+                "_" + W.getName().str() + "(" + V->getName().str() + ")";
+  }
+  return Mappings;
+}
+
+SmallVector<CallInst *, 8> callsTo(Function &F) {
+  SmallVector<CallInst *, 8> Calls;
+  for (User *U : F.users())
+    if (auto *CI = dyn_cast<CallInst>(U); CI && CI->getCalledFunction() == &F)
+      Calls.push_back(CI);
+  return Calls;
+}
+
+/// The guard that chose between the sequence and the cold call, when
+/// \p Fast is its join: the fast path's result and the cold call's, met in
+/// a phi below a conditional branch.
+struct Guard {
+  BranchInst *Branch = nullptr;
+  BasicBlock *ColdBB = nullptr, *FastSucc = nullptr;
+};
+
+bool isColdPath(const Value *V) {
+  auto *Cold = dyn_cast<CallInst>(V);
+  if (!Cold)
+    return false;
+  const Function *Callee = Cold->getCalledFunction();
+  return isColdCall(*Cold) || (Callee && Callee->getName().starts_with("fastpow.cold."));
+}
+
+Guard findGuard(Value *Fast) {
+  auto *Phi = dyn_cast<PHINode>(Fast);
+  if (!Phi || Phi->getNumIncomingValues() != 2)
+    return {};
+  for (unsigned ColdIdx = 0; ColdIdx < 2; ++ColdIdx) {
+    BasicBlock *ColdBB = Phi->getIncomingBlock(ColdIdx);
+    BasicBlock *FastBB = Phi->getIncomingBlock(1 - ColdIdx);
+    Value *Cold = Phi->getIncomingValue(ColdIdx);
+    if (!isColdPath(Cold) || cast<Instruction>(Cold)->getParent() != ColdBB ||
+        !ColdBB->hasNPredecessors(1) || !Cold->hasOneUse())
+      continue;
+    BasicBlock *Head = ColdBB->getSinglePredecessor();
+    auto *Br = dyn_cast<BranchInst>(Head->getTerminator());
+    if (!Br || !Br->isConditional())
+      continue;
+    BasicBlock *Other = Br->getSuccessor(Br->getSuccessor(0) == ColdBB ? 1 : 0);
+    if (Other == FastBB || (FastBB == Head && Other == Phi->getParent()))
+      return {Br, ColdBB, Other};
+  }
+  return {};
+}
+
+/// Makes the guard's branch take the fast side (whose sequence is already
+/// deleted) and deletes the cold block.
+void foldGuard(const Guard &G) {
+  BasicBlock *Head = G.Branch->getParent();
+  Value *Cond = G.Branch->getCondition();
+  G.ColdBB->removePredecessor(Head);
+  BranchInst::Create(G.FastSucc, G.Branch->getIterator());
+  G.Branch->eraseFromParent();
+  RecursivelyDeleteTriviallyDeadInstructions(Cond);
+  DeleteDeadBlock(G.ColdBB);
+}
+
+/// Puts the original call back in place of the choice \p Choice, and
+/// deletes the sequence and its guard.
+void putCallBack(CallInst &Choice, Function &W) {
+  auto *Inner = cast<CallInst>(W.getEntryBlock().getTerminator()->getOperand(0));
+  auto *Call = cast<CallInst>(Inner->clone());
+  for (unsigned I = 0; I < Call->arg_size(); ++I)
+    Call->setArgOperand(I, Choice.getArgOperand(I + 1));
+  Call->setMetadata("fastpow.cold", nullptr);
+  Call->setDebugLoc(Choice.getDebugLoc());
+  Call->insertBefore(Choice.getIterator());
+  Call->takeName(&Choice);
+  Value *Fast = Choice.getArgOperand(0);
+  Guard G = findGuard(Fast);
+  Choice.replaceAllUsesWith(Call);
+  Choice.eraseFromParent();
+  RecursivelyDeleteTriviallyDeadInstructions(Fast);
+  if (G.Branch)
+    foldGuard(G);
+}
+
+void reportPutBack(CallInst &Choice, Function &W, unsigned Copies) {
+  Function &F = *Choice.getFunction();
+  OptimizationRemarkEmitter ORE(&F);
+  auto *Inner = cast<CallInst>(W.getEntryBlock().getTerminator()->getOperand(0));
+  ORE.emit([&] {
+    OptimizationRemarkMissed R("fastpow", "NotVectorized", userLocation(&Choice),
+                               Choice.getParent());
+    R << "left '" << ore::NV("Callee", Inner->getCalledFunction()->getName())
+      << "' alone: " << ore::NV("Reason", W.getFnAttribute(ChoiceAttr).getValueAsString());
+    if (Copies > 1)
+      R << " (" << ore::NV("Copies", Copies) << " copies)";
+    return R;
+  });
+}
+
+} // namespace
+
+Value *wrapLoopChoice(IRBuilderBase &B, CallInst &Call, Value *Fast, StringRef Why) {
+  Function *W = createChoiceWrapper(Call, Fast->getType(), Why);
+  std::string Mappings = declareVariants(*W);
+  SmallVector<Value *, 4> Args{Fast};
+  for (Value *A : Call.args())
+    Args.push_back(A);
+  CallInst *Choice = B.CreateCall(W, Args);
+  Choice->addFnAttr(Attribute::get(Call.getContext(), "vector-function-abi-variant", Mappings));
+  return Choice;
+}
+
+bool resolveLoopChoices(Module &M) {
+  SmallVector<Function *, 8> Wrappers;
+  SmallPtrSet<Function *, 8> Widened; // Wrappers the vectorizer widened.
+  SmallVector<Function *, 16> Variants;
+  for (Function &F : M) {
+    if (F.hasFnAttribute(ChoiceAttr))
+      Wrappers.push_back(&F);
+    if (F.hasFnAttribute(VariantAttr))
+      Variants.push_back(&F);
+  }
+  for (Function *V : Variants) {
+    Function *W = M.getFunction(V->getFnAttribute(VariantAttr).getValueAsString());
+    for (CallInst *VC : callsTo(*V)) {
+      if (W)
+        Widened.insert(W);
+      VC->replaceAllUsesWith(VC->getArgOperand(0));
+      VC->eraseFromParent();
+    }
+  }
+  for (Function *W : Wrappers) {
+    SmallVector<CallInst *, 8> Choices = callsTo(*W);
+    if (Widened.contains(W)) { // The remainder computes what the vector body does.
+      for (CallInst *C : Choices) {
+        C->replaceAllUsesWith(C->getArgOperand(0));
+        C->eraseFromParent();
+      }
+      continue;
+    }
+    if (!Choices.empty())
+      reportPutBack(*Choices.front(), *W, Choices.size());
+    for (CallInst *C : Choices)
+      putCallBack(*C, *W);
+  }
+  for (Function *F : Variants)
+    if (F->use_empty())
+      F->eraseFromParent();
+  for (Function *F : Wrappers)
+    if (F->use_empty())
+      F->eraseFromParent();
+  return !Wrappers.empty() || !Variants.empty();
+}
+
+} // namespace fastpow

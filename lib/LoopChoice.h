@@ -1,0 +1,43 @@
+//===- lib/LoopChoice.h - Sequences that pay only vectorized -----*- C++ -*-===//
+//
+// A scalar pow call in a loop is costed per vector lane, since the sequence
+// is what lets the loop vectorize. Whether the loop does is known only after
+// the vectorizer: -fno-vectorize, -Os, a float reduction without
+// reassociation or a call elsewhere in the body keep it scalar, and there
+// the scalar sequence is no faster than the call on every CPU. So the
+// sequence's value goes through a choice: a call of a per-site wrapper
+// whose body is the original call, with vector variants the vectorizer
+// widens. fastpow-finalize then keeps the sequence where the site was
+// widened (its vector calls, and the scalar remainder's, which must compute
+// the same bits), and puts the original call back everywhere else, deleting
+// the sequence and its guard.
+//
+//===----------------------------------------------------------------------===//
+
+#ifndef FASTPOW_LOOPCHOICE_H
+#define FASTPOW_LOOPCHOICE_H
+
+#include "llvm/ADT/StringRef.h"
+
+namespace llvm {
+class CallInst;
+class IRBuilderBase;
+class Module;
+class Value;
+} // namespace llvm
+
+namespace fastpow {
+
+/// Routes \p Fast, the emitted value that replaces \p Call, through a choice
+/// call inserted at \p B's insertion point, and returns the choice. \p Why
+/// is the missed remark's reason should the call be put back.
+llvm::Value *wrapLoopChoice(llvm::IRBuilderBase &B, llvm::CallInst &Call, llvm::Value *Fast,
+                            llvm::StringRef Why);
+
+/// After the vectorizer: resolves every choice as above. True if anything
+/// changed.
+bool resolveLoopChoices(llvm::Module &M);
+
+} // namespace fastpow
+
+#endif // FASTPOW_LOOPCHOICE_H
