@@ -41,7 +41,7 @@ float curve(float x, int linear) {
 }
 
 // One arm below 1, one run-time: the guard keeps exponents below 1 exact.
-// REMARK: gamma-select.c:[[@LINE+6]]:{{[0-9]+}}: remark: replaced 'powf' (lowering guarded-inline-fmul, run-time exponent, multiplied in float, max abs error 0.0197; guarded by 1 <= s < 65536; the original call otherwise; left out: subnormal renormalization, x == 0 case, x == 1 case, s == 0 case)
+// REMARK: gamma-select.c:[[@LINE+5]]:{{[0-9]+}}: remark: replaced 'powf' (lowering guarded-inline-fmul, run-time exponent, multiplied in float, max abs error 0.0197; guarded by 1 <= s < 65536; the original call otherwise; left out: subnormal renormalization, x == 0 case, x == 1 case, s == 0 case)
 // IR-LABEL: @mixed(
 // IR: fcmp oge float %{{.*}}, 1.000000e+00
 // IR: call float @powf(
