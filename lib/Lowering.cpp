@@ -271,8 +271,8 @@ LoweringCost loweringCost(const PowCall &P, const Plan &Pl,
 /// Why a choice puts the call back (LoopChoice.h).
 static std::string putBackReason(const Plan &Pl) {
   return formatv("the loop did not vectorize, and the scalar sequence would cost {0} "
-                 "against the call's {1} on {2} (reciprocal throughput); it must be at "
-                 "least {3}x cheaper (min-gain)",
+                 "against the call's {1} on {2} (reciprocal throughput); it must be "
+                 "predicted at least {3}x faster (min-gain)",
                  int(std::lround(Pl.FastCost)), int(std::lround(Pl.CallCost)), Pl.CostFamily,
                  Pl.MinGain)
       .str();

@@ -306,7 +306,7 @@ static Decision costed(const PowCall &P, Plan Pl, const TargetTransformInfo &TTI
   bool ScalarPays = Pl.FastCost * Ctx.MinGain <= Pl.CallCost && !F.hasOptSize();
   std::string Costs = costText(Pl.FastCost) + " against the call's " + costText(Pl.CallCost) +
                       " on " + Row.Family + " (reciprocal throughput";
-  std::string Margin = formatv("; it must be at least {0}x cheaper (min-gain)", number(Ctx.MinGain));
+  std::string Margin = formatv("; it must be predicted at least {0}x faster (min-gain)", number(Ctx.MinGain));
   if (Ctx.InLoop && Lanes == 1 && !ScalarPays) {
     // In a loop the sequence is what lets the loop vectorize: per lane of
     // the vector register it costs a fraction.

@@ -15,7 +15,7 @@
 target datalayout = "e-m:e-p270:32:32-p271:32:32-p272:64:64-i64:64-i128:128-f80:128-n8:16:32:64-S128"
 target triple = "x86_64-unknown-linux-gnu"
 
-; REMARK: remark: <unknown>:0:0: left 'powf' alone: the replacement would cost {{[0-9]+}} against the call's 38 on x86-64 (AMD and Intel) (reciprocal throughput); it must be at least 1.25x cheaper (min-gain)
+; REMARK: remark: <unknown>:0:0: left 'powf' alone: the replacement would cost {{[0-9]+}} against the call's 38 on x86-64 (AMD and Intel) (reciprocal throughput); it must be predicted at least 1.25x faster (min-gain)
 ; CHECK-LABEL: @straight_line(
 ; CHECK:       call float @powf(float %x, float %s)
 ; FORCED-LABEL: @straight_line(
@@ -27,7 +27,7 @@ define float @straight_line(float %x, float %s) {
 
 ; The clamped constant case: about as cheap as the call on baseline x86-64,
 ; which does not clear the margin; min-gain=0.5 takes it.
-; REMARK: remark: <unknown>:0:0: left 'powf' alone: the replacement would cost {{[0-9]+}} against the call's 38 on x86-64 (AMD and Intel) (reciprocal throughput); it must be at least 1.25x cheaper (min-gain)
+; REMARK: remark: <unknown>:0:0: left 'powf' alone: the replacement would cost {{[0-9]+}} against the call's 38 on x86-64 (AMD and Intel) (reciprocal throughput); it must be predicted at least 1.25x faster (min-gain)
 ; CHECK-LABEL: @clamped(
 ; CHECK:       call float @powf
 ; GAIN-LABEL:  @clamped(
@@ -51,7 +51,7 @@ define float @clamped_intel(float %x) #0 {
 }
 
 ; On AMD Zen glibc's powf is as fast as the scalar sequence.
-; REMARK: remark: <unknown>:0:0: left 'powf' alone: the replacement would cost {{[0-9]+}} against the call's 32 on AMD Zen (reciprocal throughput); it must be at least 1.25x cheaper (min-gain)
+; REMARK: remark: <unknown>:0:0: left 'powf' alone: the replacement would cost {{[0-9]+}} against the call's 32 on AMD Zen (reciprocal throughput); it must be predicted at least 1.25x faster (min-gain)
 ; CHECK-LABEL: @clamped_zen(
 ; CHECK:       call float @powf
 define float @clamped_zen(float %x) #1 {
@@ -91,7 +91,7 @@ define float @clamped_oz(float %x) #3 {
 ; DEFER:       define internal float @fastpow.choice.powf(float %0, float %1, float %2) #[[WRAPPER:[0-9]+]] {
 ; DEFER-NEXT:    %4 = call float @powf(float %1, float %2), !fastpow.cold
 ; DEFER:       declare <8 x float> @fastpow.choice.powf.N8(<8 x float>, <8 x float>, <8 x float>)
-; DEFER:       attributes #[[WRAPPER]] = { noinline nounwind willreturn memory(none) "fastpow-choice"="the loop did not vectorize, and the scalar sequence would cost {{[0-9]+}} against the call's 38 on x86-64 (AMD and Intel) (reciprocal throughput); it must be at least 1.25x cheaper (min-gain)" }
+; DEFER:       attributes #[[WRAPPER]] = { noinline nounwind willreturn memory(none) "fastpow-choice"="the loop did not vectorize, and the scalar sequence would cost {{[0-9]+}} against the call's 38 on x86-64 (AMD and Intel) (reciprocal throughput); it must be predicted at least 1.25x faster (min-gain)" }
 ; DEFER:       attributes #[[VARIANTS]] = { "vector-function-abi-variant"="_ZGV_LLVM_N2vvv_fastpow.choice.powf(fastpow.choice.powf.N2),{{.*}},_ZGV_LLVM_N32vvv_fastpow.choice.powf(fastpow.choice.powf.N32)" }
 define void @in_loop(ptr noalias %out, ptr noalias %in, i64 %n) {
 entry:

@@ -20,7 +20,7 @@
 // OFF:        call float @powf(
 // REMARK:     fast-specular.c:[[@LINE+4]]:10: remark: replaced 'powf' (lowering inline-fmul
 // O0:         fast-specular.c:[[@LINE+3]]:10: remark: left 'powf' alone: the function is optnone
-// DEFAULT:    fast-specular.c:[[@LINE+2]]:10: remark: left 'powf' alone: the replacement would cost {{[0-9]+}} against the call's 38 on x86-64 (AMD and Intel) (reciprocal throughput); it must be at least 1.25x cheaper (min-gain)
+// DEFAULT:    fast-specular.c:[[@LINE+2]]:10: remark: left 'powf' alone: the replacement would cost {{[0-9]+}} against the call's 38 on x86-64 (AMD and Intel) (reciprocal throughput); it must be predicted at least 1.25x faster (min-gain)
 float spec(float d) {
   return powf(fmaxf(fminf(d, 1.f), 0.f), 6.35f);
 }

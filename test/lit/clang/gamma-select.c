@@ -8,7 +8,7 @@
 // RUN: %clang-fastpow -O2 -mllvm -fast-specular -mllvm -fast-specular-min-gain=0.5 -S -emit-llvm -o - %s | FileCheck %s --check-prefix=IR
 // RUN: %clang-fastpow -O3 -mllvm -fast-specular -mllvm -fast-specular-min-gain=0.5 -S -emit-llvm -o - %s | FileCheck %s --check-prefix=IR
 // With a budget every arm is in scope.
-// RUN: %clang-fastpow -O2 -mllvm -fast-specular -mllvm -fast-specular-max-abs-error=1e-4 -S -emit-llvm -o - %s | FileCheck %s --check-prefix=BUDGET
+// RUN: %clang-fastpow -O2 -mllvm -fast-specular -mllvm -fast-specular-cost-model=false -mllvm -fast-specular-max-abs-error=1e-4 -S -emit-llvm -o - %s | FileCheck %s --check-prefix=BUDGET
 
 #include <math.h>
 
@@ -33,8 +33,9 @@ float encode(float x, int c) {
 }
 
 // A user's own select of two gamma constants.
-// REMARK: gamma-select.c:[[@LINE+4]]:{{[0-9]+}}: remark: left 'powf' alone: every exponent a select or phi gives this call is below 1
+// REMARK: gamma-select.c:[[@LINE+5]]:{{[0-9]+}}: remark: left 'powf' alone: every exponent a select or phi gives this call is below 1
 // IR-LABEL: @curve(
+// BUDGET-LABEL: @curve(
 // IR: call float @powf(
 float curve(float x, int linear) {
   return powf(clamp01(x), linear ? 0.8f : 0.4545f);
