@@ -32,7 +32,13 @@ fastpow_compile_kernel(OUTPUT ${out}/kernels_std_libm.o SOURCE ${dir}/kernels_st
   PREFIX libm FLAGS -O2)
 fastpow_compile_kernel(OUTPUT ${out}/kernels_total_fast.o SOURCE ${dir}/kernels_total.c
   PREFIX fast FLAGS -O2 -mllvm -fast-specular -mllvm -fast-specular-cost-model=false -mllvm -fast-specular-policy=total)
+# The cost model on, as users build: loop choices resolved both ways.
+fastpow_compile_kernel(OUTPUT ${out}/kernels_choice_vec.o SOURCE ${dir}/kernels_choice.c
+  PREFIX choice_vec FLAGS -O2 -mllvm -fast-specular)
+fastpow_compile_kernel(OUTPUT ${out}/kernels_choice_scalar.o SOURCE ${dir}/kernels_choice.c
+  PREFIX choice_scalar FLAGS -O2 -fno-vectorize -fno-slp-vectorize -mllvm -fast-specular)
 add_executable(fastpow_exec_test ExecTest.cpp
+  ${out}/kernels_choice_vec.o ${out}/kernels_choice_scalar.o
   ${out}/kernels_fast.o ${out}/kernels_paper.o ${out}/kernels_libm.o
   ${out}/kernels_std_fast.o ${out}/kernels_std_paper.o ${out}/kernels_std_libm.o
   ${out}/kernels_total_fast.o ${rung_objects})

@@ -73,6 +73,13 @@ BUILD_KERNELS(poly4)
 BUILD_KERNELS(poly5)
 BUILD_KERNELS(poly6)
 BUILD_KERNELS(libm)
+#define CHOICE_DECLARE(P)                                                      \
+  void P##_clamped(float *, const float *, int);                               \
+  void P##_below_only(float *, const float *, int);                            \
+  void P##_invariant(float *, const float *, int, float);                      \
+  float P##_reduction(const float *, int);
+CHOICE_DECLARE(choice_vec)
+CHOICE_DECLARE(choice_scalar)
 float fast_total_any(float);
 float fast_total_runtime(float, float);
 }
@@ -370,6 +377,60 @@ void checkGuardedLoops(const Build &B, const std::vector<float> &In) {
                 });
 }
 
+/// Loops built with the cost model on (kernels_choice.c): vectorized, the
+/// sequence's bits in every element (the scalar remainder's too: the count
+/// is odd); scalar, the call put back, libm's bits.
+void checkLoopChoices(const std::vector<float> &All) {
+  std::vector<float> In(All.begin(), All.begin() + 1000003);
+  auto Fmul = [](float X, float S) { return fastpowf_rung(fastpow_rung_find("fmul"), X, S); };
+  auto Clamped = [&](bool Fast) {
+    return [=](size_t, float X) {
+      float C = fast_clamp(X);
+      return Fast ? Fmul(C, 6.35f) : ::powf(C, 6.35f);
+    };
+  };
+  auto BelowOnly = [&](bool Fast) {
+    return [=](size_t, float X) {
+      float C = fast_max0(X);
+      return Fast && C <= 1.f ? Fmul(C, 23.7f) : ::powf(C, 23.7f);
+    };
+  };
+  expectRowBits("loop choice: vectorized, reference", "clamped", In, choice_vec_clamped,
+                Clamped(true));
+  expectRowBits("loop choice: vectorized, reference", "below_only", In,
+                choice_vec_below_only, BelowOnly(true));
+  expectRowBits("loop choice: scalar, libm powf", "clamped", In, choice_scalar_clamped,
+                Clamped(false));
+  expectRowBits("loop choice: scalar, libm powf", "below_only", In, choice_scalar_below_only,
+                BelowOnly(false));
+  for (float S : {0.0f, 6.35f, 1425.0f, -1.0f}) {
+    char Name[48];
+    std::snprintf(Name, sizeof Name, "invariant s=%g", S);
+    bool InRange = S >= 0 && S < 65536;
+    expectRowBits("loop choice: vectorized, reference", Name, In,
+                  [&](float *O, const float *I, int N) { choice_vec_invariant(O, I, N, S); },
+                  [&](size_t, float X) {
+                    float C = fast_clamp(X);
+                    return InRange ? Fmul(C, S) : ::powf(C, S);
+                  });
+    expectRowBits("loop choice: scalar, libm powf", Name, In,
+                  [&](float *O, const float *I, int N) { choice_scalar_invariant(O, I, N, S); },
+                  [&](size_t, float X) { return ::powf(fast_clamp(X), S); });
+  }
+  // A float reduction in C's order does not vectorize: both builds put the
+  // call back, and the sum is libm's to the bit.
+  float Want = 0.f;
+  for (float X : In)
+    Want += ::powf(fast_clamp(X), 6.35f);
+  for (auto [Name, Reduce] : {std::pair{"vec", choice_vec_reduction},
+                              std::pair{"scalar", choice_scalar_reduction}}) {
+    float Got = Reduce(In.data(), int(In.size()));
+    char Detail[96];
+    std::snprintf(Detail, sizeof Detail, "got %a, want %a", Got, Want);
+    report(bitsOf(Got) == bitsOf(Want), "loop choice: reduction, libm powf", Name, Detail);
+  }
+}
+
 void checkTotal(const std::vector<float> &In) {
   // The total policy: the reference's bits for every input.
   expectSameBits("total: reference", "total_any", In, fast_total_any,
@@ -432,6 +493,7 @@ int main(int argc, char **argv) {
   expectSameBits("without flag == libm powf", "std_pow", In, libm_std_pow,
                  [](float D) { return ::powf(D > 0.f ? D : 0.f, 47.3f); });
   checkTotal(In);
+  checkLoopChoices(In);
   checkErrno();
   std::printf("exec: %u passed, %u failed\n", Passed, Failed);
   return Failed ? 1 : 0;

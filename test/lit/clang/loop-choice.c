@@ -1,0 +1,53 @@
+// A scalar call in a loop is taken on the condition that the loop
+// vectorizes: the vectorizer decides, and fastpow-finalize keeps the
+// sequence where it did and puts the call back where it did not
+// (-fno-vectorize, -Os, a float reduction in C's order).
+// RUN: %clang-fastpow -O2 -mllvm -fast-specular -Rpass=fastpow -Rpass-missed=fastpow -S -emit-llvm -o %t.vec.ll %s 2>%t.vec.remarks
+// RUN: FileCheck %s --check-prefix=VEC < %t.vec.ll
+// RUN: FileCheck %s --check-prefix=VEC-REMARK < %t.vec.remarks
+// RUN: %clang-fastpow -O2 -fno-vectorize -fno-slp-vectorize -mllvm -fast-specular -Rpass-missed=fastpow -S -emit-llvm -o %t.novec.ll %s 2>%t.novec.remarks
+// RUN: FileCheck %s --check-prefix=NOVEC < %t.novec.ll
+// RUN: FileCheck %s --check-prefix=NOVEC-REMARK < %t.novec.remarks
+// RUN: %clang-fastpow -Os -mllvm -fast-specular -S -emit-llvm -o - %s | FileCheck %s --check-prefix=NOVEC
+// Nothing of the choice reaches code generation.
+// RUN: %clang-fastpow -O2 -mllvm -fast-specular -S -o - %s | FileCheck %s --check-prefix=ASM
+// RUN: %clang-fastpow -O2 -fno-vectorize -mllvm -fast-specular -S -o - %s | FileCheck %s --check-prefix=ASM
+
+#include <math.h>
+
+static inline float clamp01(float x) { return fmaxf(fminf(x, 1.f), 0.f); }
+
+// VEC-LABEL: define {{.*}} @clamped(
+// VEC:       fmul <4 x float> %{{.*}}, splat (float 0x4019666660000000)
+// VEC-NOT:   fastpow.choice
+// VEC:       ret void
+// VEC-REMARK: loop-choice.c:[[@LINE+8]]:14: remark: replaced 'powf' (lowering inline-fmul, exponent 6.35{{.*}}; kept only where the loop vectorizes
+// NOVEC-LABEL: define {{.*}} @clamped(
+// NOVEC:     call float @powf(
+// NOVEC-NOT: fastpow
+// NOVEC-REMARK: loop-choice.c:[[@LINE+4]]:14: remark: left 'powf' alone: the loop did not vectorize, and the scalar sequence would cost {{[0-9]+}} against the call's 38 on x86-64 (AMD and Intel) (reciprocal throughput); it must be predicted at least 1.25x faster (min-gain)
+// ASM-NOT:   fastpow.choice
+void clamped(float *restrict out, const float *restrict in, int n) {
+  for (int i = 0; i < n; ++i)
+    out[i] = powf(clamp01(in[i]), 6.35f);
+}
+
+// The guarded form: the guard and its cold path go with the sequence.
+// NOVEC-LABEL: define {{.*}} @below_only(
+// NOVEC-NOT: fastpow
+// NOVEC:     call float @powf(
+// NOVEC-NOT: fastpow
+void below_only(float *restrict out, const float *restrict in, int n) {
+  for (int i = 0; i < n; ++i)
+    out[i] = powf(fmaxf(in[i], 0.f), 23.7f);
+}
+
+// VEC-LABEL: define {{.*}} @reduction(
+// VEC:       call float @powf(
+// VEC-REMARK: loop-choice.c:[[@LINE+4]]:12: remark: left 'powf' alone: the loop did not vectorize
+float reduction(const float *restrict in, int n) {
+  float acc = 0.f;
+  for (int i = 0; i < n; ++i)
+    acc += powf(clamp01(in[i]), 6.35f);
+  return acc;
+}
