@@ -4,6 +4,7 @@
 #include "GPULibrary.h"
 #include "ColdCalls.h"
 #include "LoopChoice.h"
+#include "SharedSequences.h"
 
 #include "llvm/ADT/SmallPtrSet.h"
 #include "llvm/Analysis/LoopInfo.h"
@@ -11,6 +12,9 @@
 #include "llvm/IR/InstIterator.h"
 #include "llvm/IR/IntrinsicInst.h"
 #include "llvm/IR/Module.h"
+#include "llvm/Transforms/InstCombine/InstCombine.h"
+#include "llvm/Transforms/Scalar/EarlyCSE.h"
+#include "llvm/Transforms/Scalar/SimplifyCFG.h"
 
 using namespace llvm;
 
@@ -68,6 +72,8 @@ void markEmitted(Instruction &I) {
 PreservedAnalyses FastpowFinalizePass::run(Module &M, ModuleAnalysisManager &MAM) {
   // Choices first: a call put back takes its guard's cold call with it.
   bool Changed = resolveLoopChoices(M);
+  SmallVector<Function *, 8> Variants;
+  Changed |= defineSharedVariants(M, Variants);
   Changed |= expandColdCalls(M);
   Changed |= releaseGPULibraryPows(M);
   auto &FAM = MAM.getResult<FunctionAnalysisManagerModuleProxy>(M).getManager();
@@ -77,6 +83,16 @@ PreservedAnalyses FastpowFinalizePass::run(Module &M, ModuleAnalysisManager &MAM
     if (Changed)
       FAM.invalidate(F, PreservedAnalyses::none());
     Changed |= keepLoopsBranchFree(F, FAM.getResult<LoopAnalysis>(F));
+  }
+  // The variants were written after the optimizer: what it would have done
+  // to the sequence (and does to it inline) is done here.
+  FunctionPassManager Tidy;
+  Tidy.addPass(InstCombinePass());
+  Tidy.addPass(EarlyCSEPass());
+  Tidy.addPass(SimplifyCFGPass());
+  for (Function *V : Variants) {
+    FAM.invalidate(*V, PreservedAnalyses::none());
+    Tidy.run(*V, FAM);
   }
   return Changed ? PreservedAnalyses::none() : PreservedAnalyses::all();
 }

@@ -8,6 +8,7 @@
 #include "Lowering.h"
 #include "ColdCalls.h"
 #include "LoopChoice.h"
+#include "SharedSequences.h"
 #include "Compat.h"
 #include "IRBuilderOps.h"
 
@@ -170,6 +171,8 @@ Value *emitChain(IRBuilderBase &B, const PowCall &P, const Plan &Pl) {
   });
 }
 
+} // namespace
+
 Value *emitFastPath(IRBuilderBase &B, const PowCall &P, const Plan &Pl) {
   switch (Pl.How) {
   case Strategy::FoldToOne:
@@ -184,9 +187,7 @@ Value *emitFastPath(IRBuilderBase &B, const PowCall &P, const Plan &Pl) {
   llvm_unreachable("unknown strategy");
 }
 
-/// True where the fast path's domain holds: each check the facts did not
-/// settle, over every lane of a vector call.
-Value *emitGuardCondition(IRBuilderBase &B, const PowCall &P, const Plan &Pl) {
+LaneChecks emitLaneChecks(IRBuilderBase &B, const PowCall &P, const Plan &Pl) {
   // A poison operand made the call's result poison; branching on it would
   // be immediate UB, so the checks read frozen copies.
   Value *X = B.CreateFreeze(P.base());
@@ -222,15 +223,25 @@ Value *emitGuardCondition(IRBuilderBase &B, const PowCall &P, const Plan &Pl) {
         Checks.push_back(B.CreateFCmpOLT(S, ConstantFP::get(S->getType(), Limit)));
     }
   }
-  // Lane checks are and-ed as vectors and reduced once; a scalar check (a
-  // powi exponent next to a vector base) joins after the reduction.
-  Value *Lanes = nullptr, *Cond = nullptr;
-  for (Value *C : Checks) {
-    Value *&Acc = C->getType()->isVectorTy() ? Lanes : Cond;
-    Acc = Acc ? B.CreateAnd(Acc, C) : C;
+  // Lane checks are and-ed as vectors; a scalar check (a powi exponent next
+  // to a vector base) apart.
+  LaneChecks C;
+  for (Value *Check : Checks) {
+    Value *&Acc = Check->getType()->isVectorTy() ? C.Lanes : C.Scalar;
+    Acc = Acc ? B.CreateAnd(Acc, Check) : Check;
   }
-  if (Lanes) {
-    Value *All = B.CreateAndReduce(Lanes);
+  return C;
+}
+
+namespace {
+
+/// True where the fast path's domain holds: each check the facts did not
+/// settle, over every lane of a vector call (reduced once).
+Value *emitGuardCondition(IRBuilderBase &B, const PowCall &P, const Plan &Pl) {
+  LaneChecks C = emitLaneChecks(B, P, Pl);
+  Value *Cond = C.Scalar;
+  if (C.Lanes) {
+    Value *All = B.CreateAndReduce(C.Lanes);
     Cond = Cond ? B.CreateAnd(All, Cond) : All;
   }
   Cond->setName("fastpow.in.domain");
@@ -239,17 +250,12 @@ Value *emitGuardCondition(IRBuilderBase &B, const PowCall &P, const Plan &Pl) {
 
 } // namespace
 
-LoweringCost loweringCost(const PowCall &P, const Plan &Pl,
-                          const TargetTransformInfo &TTI) {
-  Function &F = *P.Call->getFunction();
-  BasicBlock *Scratch = BasicBlock::Create(F.getContext(), "", &F);
-  IRBuilder<InstSimplifyFolder> B(Scratch, InstSimplifyFolder(F.getDataLayout()));
-  emitFastPath(B, P, Pl);
-  if (Pl.guarded())
-    emitGuardCondition(B, P, Pl);
+/// The sum of reciprocal throughputs of \p BB's instructions, and its
+/// longest chain of dependent latencies.
+static LoweringCost sumCosts(BasicBlock &BB, const TargetTransformInfo &TTI) {
   LoweringCost Cost;
   DenseMap<const Instruction *, double> Ready; // When each result is ready.
-  for (Instruction &I : *Scratch) {
+  for (Instruction &I : BB) {
     Cost.Throughput += compat::costValue(
         TTI.getInstructionCost(&I, TargetTransformInfo::TCK_RecipThroughput));
     double Start = 0;
@@ -262,6 +268,54 @@ LoweringCost loweringCost(const PowCall &P, const Plan &Pl,
     Cost.Latency = std::max(Cost.Latency, Done);
     ++Cost.Instructions;
   }
+  return Cost;
+}
+
+LoweringCost loweringCost(const PowCall &P, const Plan &Pl,
+                          const TargetTransformInfo &TTI, unsigned VF) {
+  Function &F = *P.Call->getFunction();
+  BasicBlock *Scratch = BasicBlock::Create(F.getContext(), "", &F);
+  IRBuilder<InstSimplifyFolder> B(Scratch, InstSimplifyFolder(F.getDataLayout()));
+  if (VF > 1) {
+    // What the vectorizer makes of a loop's call: the sequence on VF lanes,
+    // and for a guard the lane checks, one test of them all and a select.
+    auto Splat = [&](Value *V) {
+      return V->getType()->isIntegerTy() ? V : B.CreateVectorSplat(VF, V);
+    };
+    Value *X = Splat(P.base()), *S = Splat(P.exponent());
+    Intrinsic::ID ID = S->getType()->isIntegerTy() ? Intrinsic::powi : Intrinsic::pow;
+    SmallVector<Type *, 2> Tys{X->getType()};
+    if (ID == Intrinsic::powi)
+      Tys.push_back(S->getType());
+    auto *Lanes = cast<CallInst>(B.CreateIntrinsic(ID, Tys, {X, S}));
+    std::optional<PowCall> VP = recognizePow(*Lanes);
+    BasicBlock *Costed = BasicBlock::Create(F.getContext(), "", &F);
+    B.SetInsertPoint(Costed);
+    Value *R = emitFastPath(B, *VP, Pl);
+    if (Pl.guarded()) {
+      LaneChecks C = emitLaneChecks(B, *VP, Pl);
+      if (C.Lanes) {
+        Value *Fail = B.CreateNot(C.Lanes);
+        B.CreateOrReduce(Fail);
+        B.CreateSelect(Fail, Lanes, R);
+      }
+    }
+    LoweringCost Cost = sumCosts(*Costed, TTI);
+    Function *Stand = Lanes->getCalledFunction();
+    for (BasicBlock *BB : {Costed, Scratch}) {
+      for (Instruction &I : *BB)
+        I.dropAllReferences();
+    }
+    Costed->eraseFromParent();
+    Scratch->eraseFromParent();
+    if (Stand->use_empty()) // Declared for the scratch call only.
+      Stand->eraseFromParent();
+    return Cost;
+  }
+  emitFastPath(B, P, Pl);
+  if (Pl.guarded())
+    emitGuardCondition(B, P, Pl);
+  LoweringCost Cost = sumCosts(*Scratch, TTI);
   for (Instruction &I : *Scratch)
     I.dropAllReferences();
   Scratch->eraseFromParent();
@@ -303,8 +357,9 @@ void lowerPow(const PowCall &P, const Plan &Pl, bool InLoop) {
     }
   });
 
-  if (!Pl.guarded()) {
-    Value *Result = emitFastPath(B, P, Pl);
+  // A shared helper holds the guard too: at the call site it is one call.
+  if (!Pl.guarded() || Pl.Shared) {
+    Value *Result = Pl.Shared ? emitSharedSequence(B, P, Pl) : emitFastPath(B, P, Pl);
     if (Pl.OnlyIfVectorized)
       Result = wrapLoopChoice(B, *CI, Result, putBackReason(Pl));
     if (is_contained(Emitted, Result)) // Not x itself, for x^1.

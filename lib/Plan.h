@@ -69,6 +69,9 @@ struct Plan {
   /// vectorizes: kept where the vectorizer widens it, and the call put back
   /// where it does not (LoopChoice.h; clang's pipeline only).
   bool OnlyIfVectorized = false;
+  /// Such a call goes through the module's shared helper for its plan
+  /// (SharedSequences.h): the guard and the sequence out of line.
+  bool Shared = false;
 
   /// The fixed-point core (the paper's rung and double calls).
   const Core &core() const { return Wide ? WideCore : PaperCore; }

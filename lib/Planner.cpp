@@ -312,14 +312,18 @@ static Decision costed(const PowCall &P, Plan Pl, const TargetTransformInfo &TTI
     // the vector register it costs a fraction.
     unsigned Bits = TTI.getRegisterBitWidth(TargetTransformInfo::RGK_FixedWidthVector)
                         .getFixedValue();
-    double Widening = std::max(1u, Bits / Ty->getScalarSizeInBits());
-    if (Widening > 1 && Pl.FastCost / Widening * Ctx.MinGain <= Pl.CallCost) {
+    unsigned VF = Bits / Ty->getScalarSizeInBits();
+    double PerLane = VF > 1 ? loweringCost(P, Pl, TTI, VF).Throughput / VF : HUGE_VAL;
+    if (PerLane * Ctx.MinGain <= Pl.CallCost) {
       Pl.OnlyIfVectorized = Ctx.Defer;
+      // powi's scalar exponent has no lane-wise variant: it stays inline.
+      Pl.Shared = Pl.OnlyIfVectorized && !P.hasIntegerExponent() &&
+                  P.Call->getCalledFunction() != nullptr;
       return Decision::take(Pl);
     }
     return Decision::leave("NotCheaper", "the replacement would cost " + costText(Pl.FastCost) +
-                                             " (" + costText(Pl.FastCost / Widening) +
-                                             " per vector lane) against the call's " +
+                                             " (" + costText(PerLane) + " per lane of " +
+                                             std::to_string(VF) + ") against the call's " +
                                              costText(Pl.CallCost) + " on " + Row.Family +
                                              " (reciprocal throughput)" + Margin);
   }

@@ -81,19 +81,40 @@ define float @clamped_oz(float %x) #3 {
   ret float %r
 }
 
-; In a loop, per vector lane. With defer-loop-choice the value goes through
-; a choice that fastpow-finalize resolves after the vectorizer.
-; REMARK: remark: <unknown>:0:0: replaced 'powf' (lowering total-branch-free, exponent 6.35, max abs error 0.0197). {{[0-9]+}} instructions; cost {{[0-9]+}} against the call's 38 on x86-64 (AMD and Intel)
+; In a loop, per vector lane: the sequence costed on the lanes the target's
+; vector registers hold. With defer-loop-choice (clang's pipeline) the loop
+; calls the module's shared sequence, through a choice that fastpow-finalize
+; resolves after the vectorizer.
+; REMARK: remark: <unknown>:0:0: replaced 'powf' (lowering inline-fmul, exponent 6.35, {{.*}}). {{[0-9]+}} instructions; cost {{[0-9]+}} against the call's 38 on x86-64 (AMD and Intel)
 ; CHECK-LABEL: @in_loop(
 ; CHECK-NOT:   call float @powf
 ; DEFER-LABEL: @in_loop(
-; DEFER:       %r = call float @fastpow.choice.powf(float %fastpow, float %x, float 0x4019666660000000) #[[VARIANTS:[0-9]+]]
-; DEFER:       define internal float @fastpow.choice.powf(float %0, float %1, float %2) #[[WRAPPER:[0-9]+]] {
-; DEFER-NEXT:    %4 = call float @powf(float %1, float %2), !fastpow.cold
-; DEFER:       declare <8 x float> @fastpow.choice.powf.N8(<8 x float>, <8 x float>, <8 x float>)
-; DEFER:       attributes #[[WRAPPER]] = { noinline nounwind willreturn memory(none) "fastpow-choice"="the loop did not vectorize, and the scalar sequence would cost {{[0-9]+}} against the call's 38 on x86-64 (AMD and Intel) (reciprocal throughput); it must be predicted at least 1.25x faster (min-gain)" }
-; DEFER:       attributes #[[VARIANTS]] = { "vector-function-abi-variant"="_ZGV_LLVM_N2vvv_fastpow.choice.powf(fastpow.choice.powf.N2),{{.*}},_ZGV_LLVM_N32vvv_fastpow.choice.powf(fastpow.choice.powf.N32)" }
+; DEFER:       %[[SEQ:.*]] = call float @fastpow.seq.powf.[[KEY:[0-9A-F]+]](float %c, float 0x4019666660000000) #[[SEQVARIANTS:[0-9]+]]
+; DEFER:       %r = call float @fastpow.choice.powf(float %[[SEQ]], float %c, float 0x4019666660000000) #[[VARIANTS:[0-9]+]]
 define void @in_loop(ptr noalias %out, ptr noalias %in, i64 %n) {
+entry:
+  br label %body
+body:
+  %i = phi i64 [ 0, %entry ], [ %next, %body ]
+  %p = getelementptr float, ptr %in, i64 %i
+  %x = load float, ptr %p
+  %lo = call float @llvm.minnum.f32(float %x, float 1.0)
+  %c = call float @llvm.maxnum.f32(float %lo, float 0.0)
+  %r = call float @powf(float %c, float 0x4019666660000000)
+  %q = getelementptr float, ptr %out, i64 %i
+  store float %r, ptr %q
+  %next = add i64 %i, 1
+  %done = icmp eq i64 %next, %n
+  br i1 %done, label %exit, label %body
+exit:
+  ret void
+}
+
+; The total form's four SSE lanes cost about what four calls do: left.
+; REMARK: remark: <unknown>:0:0: left 'powf' alone: the replacement would cost {{[0-9]+}} ({{[0-9]+}} per lane of 4) against the call's 38 on x86-64 (AMD and Intel) (reciprocal throughput); it must be predicted at least 1.25x faster (min-gain)
+; CHECK-LABEL: @total_in_loop(
+; CHECK:       call float @powf
+define void @total_in_loop(ptr noalias %out, ptr noalias %in, i64 %n) {
 entry:
   br label %body
 body:
@@ -109,6 +130,16 @@ body:
 exit:
   ret void
 }
+
+; DEFER:       define internal float @fastpow.seq.powf.[[KEY]](float %0, float %1) #[[HELPER:[0-9]+]] {
+; DEFER:       fmul float %{{.*}}, 0x4019666660000000
+; DEFER:       declare <8 x float> @fastpow.seq.powf.[[KEY]].N8(<8 x float>, <8 x float>)
+; DEFER:       define internal float @fastpow.choice.powf(float %0, float %1, float %2) #[[WRAPPER:[0-9]+]] {
+; DEFER-NEXT:    %4 = call float @powf(float %1, float %2), !fastpow.cold
+; DEFER:       declare <8 x float> @fastpow.choice.powf.N8(<8 x float>, <8 x float>, <8 x float>)
+; DEFER:       attributes #[[WRAPPER]] = { noinline nounwind willreturn memory(none) "fastpow-choice"="the loop did not vectorize, and the scalar sequence would cost {{[0-9]+}} against the call's 38 on x86-64 (AMD and Intel) (reciprocal throughput); it must be predicted at least 1.25x faster (min-gain)" }
+; DEFER:       attributes #[[SEQVARIANTS]] = { "vector-function-abi-variant"="_ZGV_LLVM_N2vv_fastpow.seq.powf.[[KEY]](fastpow.seq.powf.[[KEY]].N2),{{.*}}" }
+; DEFER:       attributes #[[VARIANTS]] = { "vector-function-abi-variant"="_ZGV_LLVM_N2vvv_fastpow.choice.powf(fastpow.choice.powf.N2),{{.*}},_ZGV_LLVM_N32vvv_fastpow.choice.powf(fastpow.choice.powf.N32)" }
 
 declare float @powf(float, float)
 declare float @llvm.minnum.f32(float, float)

@@ -18,9 +18,8 @@
 static inline float clamp01(float x) { return fmaxf(fminf(x, 1.f), 0.f); }
 
 // VEC-LABEL: define {{.*}} @clamped(
-// VEC:       fmul <4 x float> %{{.*}}, splat (float 0x4019666660000000)
+// VEC:       call <4 x float> @fastpow.seq.powf.{{[0-9A-F]+}}.N4(
 // VEC-NOT:   fastpow.choice
-// VEC:       ret void
 // VEC-REMARK: loop-choice.c:[[@LINE+8]]:14: remark: replaced 'powf' (lowering inline-fmul, exponent 6.35{{.*}}; kept only where the loop vectorizes
 // NOVEC-LABEL: define {{.*}} @clamped(
 // NOVEC:     call float @powf(

@@ -1,0 +1,302 @@
+//===- lib/SharedSequences.cpp - One copy of each sequence per module ------===//
+
+#include "SharedSequences.h"
+#include "Lowering.h"
+
+#include "llvm/ADT/SmallString.h"
+#include "llvm/ADT/SmallVector.h"
+#include "llvm/ADT/StringExtras.h"
+#include "llvm/IR/IRBuilder.h"
+#include "llvm/IR/Instructions.h"
+#include "llvm/IR/Intrinsics.h"
+#include "llvm/IR/MDBuilder.h"
+#include "llvm/IR/Module.h"
+#include "llvm/Support/Format.h"
+#include "llvm/Support/raw_ostream.h"
+#include "llvm/Support/xxhash.h"
+#include "llvm/Transforms/Utils/BasicBlockUtils.h"
+
+#include <initializer_list>
+
+using namespace llvm;
+
+namespace fastpow {
+namespace {
+
+constexpr const char *PlanAttr = "fastpow-plan";       // On the scalar helper.
+constexpr const char *KeyAttr = "fastpow-shared";      // The helper's key.
+constexpr const char *MappingAttr = "fastpow-variants"; // Its VFABI mappings.
+constexpr const char *VariantAttr = "fastpow-shared-variant"; // = helper name
+constexpr unsigned VectorWidths[] = {2, 4, 8, 16, 32};
+
+char bit(bool B) { return B ? '1' : '0'; }
+
+/// The scalar helper's cold call (the original callee, on its arguments).
+CallInst *coldCallOf(Function &H) {
+  for (BasicBlock &BB : H)
+    for (Instruction &I : BB)
+      if (auto *CI = dyn_cast<CallInst>(&I); CI && isColdCall(*CI))
+        return CI;
+  return nullptr;
+}
+
+/// The helper for a plan and a call's shape: its body is the plan lowered
+/// on a copy of the call, the guard's cold path included.
+Function *createHelper(const PowCall &P, const Plan &Pl, StringRef Key, StringRef Name) {
+  Module &M = *P.Call->getModule();
+  Type *Ty = P.Call->getType();
+  auto *FT = FunctionType::get(Ty, {P.base()->getType(), P.exponent()->getType()}, false);
+  Function *H = Function::Create(FT, GlobalValue::InternalLinkage, Name, M);
+  // The vectorizer widens only calls that touch no memory; the library's
+  // pow on the cold path writes only errno (as for ColdCalls' wrapper).
+  H->setDoesNotAccessMemory();
+  H->setDoesNotThrow();
+  H->setWillReturn();
+  H->addFnAttr(Attribute::NoInline);
+  H->addFnAttr(KeyAttr, Key);
+  H->addFnAttr(PlanAttr, encodePlan(Pl));
+  BasicBlock *Entry = BasicBlock::Create(M.getContext(), "", H);
+  auto *Copy = cast<CallInst>(P.Call->clone());
+  Copy->setArgOperand(0, H->getArg(0));
+  Copy->setArgOperand(1, H->getArg(1));
+  Copy->setDebugLoc(DebugLoc()); // The helper has no subprogram.
+  Copy->dropUnknownNonDebugMetadata();
+  Copy->insertInto(Entry, Entry->end());
+  ReturnInst::Create(M.getContext(), Copy, Entry);
+  std::optional<PowCall> Inner = recognizePow(*Copy);
+  Plan Here = Pl;
+  Here.OnlyIfVectorized = false;
+  Here.Shared = false;
+  lowerPow(*Inner, Here, /*InLoop=*/false);
+
+  // Its vector variants, declared; finalize defines those the vectorizer used.
+  std::string Mappings;
+  for (unsigned VF : VectorWidths) {
+    Type *VTy = FixedVectorType::get(Ty, VF);
+    auto *VFT = FunctionType::get(VTy, {VTy, FixedVectorType::get(P.exponent()->getType(), VF)},
+                                  false);
+    Function *V = Function::Create(VFT, GlobalValue::ExternalLinkage, Name + ".N" + Twine(VF), M);
+    V->addFnAttr(VariantAttr, Name);
+    V->setDoesNotAccessMemory();
+    V->setDoesNotThrow();
+    V->setWillReturn();
+    if (!Mappings.empty())
+      Mappings += ",";
+    Mappings += ("_ZGV_LLVM_N" + Twine(VF) + "vv_" + Name + "(" + V->getName() + ")").str();
+  }
+  H->addFnAttr(MappingAttr, Mappings);
+  return H;
+}
+
+/// The lanes of \p Fail, one at a time, through \p Cold (a scalar call taken
+/// as a template), into \p Fast's lanes: a loop over the set bits, so its
+/// branches follow the number of failing lanes, not each lane's outcome.
+Value *emitFailingLanes(IRBuilderBase &B, CallInst &Cold, Value *X, Value *S, Value *Fail,
+                        Value *Fast) {
+  LLVMContext &Ctx = B.getContext();
+  unsigned VF = cast<FixedVectorType>(Fail->getType())->getNumElements();
+  Function *F = B.GetInsertBlock()->getParent();
+  Value *Any = B.CreateOrReduce(Fail);
+  Instruction *ThenTerm =
+      SplitBlockAndInsertIfThen(Any, &*B.GetInsertPoint(), false,
+                                MDBuilder(Ctx).createBranchWeights(1, 1u << 20));
+  BasicBlock *Head = ThenTerm->getParent()->getSinglePredecessor();
+  BasicBlock *Done = ThenTerm->getSuccessor(0);
+  BasicBlock *Lanes = ThenTerm->getParent();
+  Lanes->setName("fastpow.lanes");
+  ThenTerm->eraseFromParent();
+  IntegerType *MaskTy = IntegerType::get(Ctx, std::max(VF, 8u));
+  B.SetInsertPoint(Head->getTerminator());
+  Value *Bits = B.CreateZExt(B.CreateBitCast(Fail, IntegerType::get(Ctx, VF)), MaskTy);
+
+  B.SetInsertPoint(Lanes);
+  PHINode *Left = B.CreatePHI(MaskTy, 2, "fastpow.left");
+  PHINode *Acc = B.CreatePHI(Fast->getType(), 2);
+  Value *Idx = B.CreateBinaryIntrinsic(Intrinsic::cttz, Left, B.getTrue());
+  auto *Lane = cast<CallInst>(Cold.clone());
+  Lane->setArgOperand(0, B.CreateExtractElement(X, Idx));
+  Lane->setArgOperand(1, B.CreateExtractElement(S, Idx));
+  B.Insert(Lane);
+  Value *AccNext = B.CreateInsertElement(Acc, Lane, Idx);
+  Value *LeftNext = B.CreateAnd(Left, B.CreateSub(Left, ConstantInt::get(MaskTy, 1)));
+  B.CreateCondBr(B.CreateICmpNE(LeftNext, ConstantInt::get(MaskTy, 0)), Lanes, Done);
+  Left->addIncoming(Bits, Head);
+  Left->addIncoming(LeftNext, Lanes);
+  Acc->addIncoming(Fast, Head);
+  Acc->addIncoming(AccNext, Lanes);
+
+  B.SetInsertPoint(Done, Done->getFirstInsertionPt());
+  PHINode *Result = B.CreatePHI(Fast->getType(), 2, "fastpow");
+  Result->addIncoming(Fast, Head);
+  Result->addIncoming(AccNext, Lanes);
+  return Result;
+}
+
+/// Writes the body of the variant \p V of helper \p H: the plan's sequence
+/// on vectors and, for a guard, the original call on the failing lanes.
+bool defineVariant(Function &V, Function &H) {
+  std::optional<Plan> Pl = decodePlan(H.getFnAttribute(PlanAttr).getValueAsString());
+  CallInst *Cold = coldCallOf(H);
+  if (!Pl || (Pl->guarded() && !Cold))
+    return false;
+  Module &M = *V.getParent();
+  V.setLinkage(GlobalValue::InternalLinkage);
+  V.addFnAttr(Attribute::NoInline);
+  BasicBlock *Entry = BasicBlock::Create(M.getContext(), "", &V);
+  IRBuilder<> B(Entry);
+  // A vector pow on the variant's arguments stands for the call while the
+  // lowering reads its operands.
+  Value *X = V.getArg(0), *S = V.getArg(1);
+  auto *Stand = cast<CallInst>(B.CreateIntrinsic(Intrinsic::pow, {X->getType()}, {X, S}));
+  std::optional<PowCall> P = recognizePow(*Stand);
+  B.SetInsertPoint(Stand);
+  Value *R = emitFastPath(B, *P, *Pl);
+  if (Pl->guarded()) {
+    LaneChecks C = emitLaneChecks(B, *P, *Pl);
+    Value *Fail = B.CreateNot(C.Lanes, "fastpow.fail");
+    R = emitFailingLanes(B, *Cold, X, S, Fail, R);
+  }
+  B.CreateRet(R);
+  Stand->eraseFromParent();
+  return true;
+}
+
+} // namespace
+
+std::string encodePlan(const Plan &Pl) {
+  const SiteFacts &F = Pl.Facts;
+  SmallString<96> Text;
+  raw_svector_ostream OS(Text);
+  OS << "how=" << int(Pl.How) << ";double=" << bit(Pl.IsDouble)
+     << ";const=" << bit(Pl.ExponentIsConstant) << ";s=" << format("%a", Pl.Exponent)
+     << ";fixed=" << Pl.Fixed << ";chain=" << Pl.ChainN << ";rung=" << int(Pl.Rung)
+     << ";wide=" << bit(Pl.Wide) << ";guard=" << bit(Pl.GuardLow) << bit(Pl.GuardHigh)
+     << bit(Pl.GuardNaN) << bit(Pl.GuardExponent) << bit(Pl.GuardExponentAtLeastOne)
+     << ";facts=" << bit(F.BaseMayBeNegative) << bit(F.BaseMayBeAboveOne)
+     << bit(F.BaseMayBeNaN) << bit(F.BaseMayBeSubnormal) << bit(F.BaseMayBeZero)
+     << bit(F.BaseMayBeOne) << bit(F.ExponentMayBeZero);
+  return std::string(Text);
+}
+
+std::optional<Plan> decodePlan(StringRef Text) {
+  Plan Pl;
+  auto Bits = [](StringRef V, std::initializer_list<bool *> List) {
+    SmallVector<bool *, 8> Out(List);
+    if (V.size() != Out.size() || V.find_first_not_of("01") != StringRef::npos)
+      return false;
+    for (size_t I = 0; I < Out.size(); ++I)
+      *Out[I] = V[I] == '1';
+    return true;
+  };
+  SiteFacts &F = Pl.Facts;
+  unsigned Fields = 0;
+  while (!Text.empty()) {
+    auto [Field, Rest] = Text.split(';');
+    Text = Rest;
+    auto [K, V] = Field.split('=');
+    unsigned N;
+    bool Ok = true;
+    if (K == "how")
+      Ok = !V.getAsInteger(10, N) && N <= unsigned(Strategy::Total) && (Pl.How = Strategy(N), true);
+    else if (K == "double")
+      Ok = Bits(V, {&Pl.IsDouble});
+    else if (K == "const")
+      Ok = Bits(V, {&Pl.ExponentIsConstant});
+    else if (K == "s")
+      Ok = !V.getAsDouble(Pl.Exponent);
+    else if (K == "fixed")
+      Ok = !V.getAsInteger(10, Pl.Fixed);
+    else if (K == "chain")
+      Ok = !V.getAsInteger(10, Pl.ChainN);
+    else if (K == "rung")
+      Ok = !V.getAsInteger(10, N) && N < NumRungs && (Pl.Rung = RungId(N), true);
+    else if (K == "wide")
+      Ok = Bits(V, {&Pl.Wide});
+    else if (K == "guard")
+      Ok = Bits(V, {&Pl.GuardLow, &Pl.GuardHigh, &Pl.GuardNaN, &Pl.GuardExponent,
+                    &Pl.GuardExponentAtLeastOne});
+    else if (K == "facts")
+      Ok = Bits(V, {&F.BaseMayBeNegative, &F.BaseMayBeAboveOne, &F.BaseMayBeNaN,
+                    &F.BaseMayBeSubnormal, &F.BaseMayBeZero, &F.BaseMayBeOne,
+                    &F.ExponentMayBeZero});
+    else
+      Ok = false;
+    if (!Ok)
+      return std::nullopt;
+    ++Fields;
+  }
+  if (Fields != 10)
+    return std::nullopt;
+  return Pl;
+}
+
+Value *emitSharedSequence(IRBuilderBase &B, const PowCall &P, const Plan &Pl) {
+  Module &M = *P.Call->getModule();
+  std::string Key;
+  raw_string_ostream OS(Key);
+  OS << encodePlan(Pl) << ";callee=" << P.Call->getCalledFunction()->getName()
+     << ";fmf=";
+  cast<FPMathOperator>(P.Call)->getFastMathFlags().print(OS);
+  OS << ";type=";
+  P.Call->getType()->print(OS);
+  OS.flush();
+  // One helper per key; a collision of the hashed names gets a suffix.
+  std::string Base = ("fastpow.seq." + P.Call->getCalledFunction()->getName() + "." +
+                      utohexstr(xxh3_64bits(Key)))
+                         .str();
+  Function *H = nullptr;
+  for (unsigned K = 0; !H; ++K) {
+    std::string Name = K ? Base + "." + std::to_string(K) : Base;
+    Function *F = M.getFunction(Name);
+    if (!F)
+      H = createHelper(P, Pl, Key, Name);
+    else if (F->getFnAttribute(KeyAttr).getValueAsString() == Key)
+      H = F;
+  }
+  CallInst *Call = B.CreateCall(H, {P.base(), P.exponent()});
+  Call->addFnAttr(Attribute::get(M.getContext(), "vector-function-abi-variant",
+                                 H->getFnAttribute(MappingAttr).getValueAsString()));
+  return Call;
+}
+
+bool defineSharedVariants(Module &M, SmallVectorImpl<Function *> &Defined) {
+  SmallVector<Function *, 16> Variants, Helpers;
+  for (Function &F : M) {
+    if (F.hasFnAttribute(VariantAttr))
+      Variants.push_back(&F);
+    if (F.hasFnAttribute(KeyAttr))
+      Helpers.push_back(&F);
+  }
+  bool Changed = !Variants.empty();
+  for (Function *V : Variants) {
+    if (V->use_empty()) {
+      V->eraseFromParent();
+      continue;
+    }
+    Function *H = M.getFunction(V->getFnAttribute(VariantAttr).getValueAsString());
+    if (H && defineVariant(*V, *H))
+      Defined.push_back(V);
+    else
+      M.getContext().emitError("fastpow: cannot define '" + V->getName() +
+                               "' from its helper; the module is left inconsistent");
+    V->removeFnAttr(VariantAttr);
+  }
+  for (Function *H : Helpers) {
+    if (H->use_empty()) {
+      H->eraseFromParent();
+      continue;
+    }
+    // The cold path calls the library: from here on (code generation) the
+    // helpers are what they are.
+    H->setMemoryEffects(MemoryEffects::unknown());
+    H->removeFnAttr(KeyAttr);
+    H->removeFnAttr(PlanAttr);
+    H->removeFnAttr(MappingAttr);
+  }
+  for (Function &F : M)
+    if (F.getName().starts_with("fastpow.seq.") && !F.isDeclaration())
+      F.setMemoryEffects(MemoryEffects::unknown());
+  return Changed;
+}
+
+} // namespace fastpow
