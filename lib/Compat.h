@@ -97,8 +97,23 @@ inline void registerEarlySimplification(llvm::PassBuilder &PB, ModuleCallback Ca
   PB.registerPipelineEarlySimplificationEPCallback(ignoringPhase(Callback));
 }
 
-inline void registerOptimizerEarly(llvm::PassBuilder &PB, ModuleCallback Callback) {
-  PB.registerOptimizerEarlyEPCallback(ignoringPhase(Callback));
+/// The optimizer's start, told whether this is a full-LTO pre-link compile
+/// (the vectorizer runs at the link); LLVM 19 does not say (false).
+using PhaseCallback = std::function<void(llvm::ModulePassManager &, llvm::OptimizationLevel,
+                                         bool LTOPreLink)>;
+inline void registerOptimizerEarly(llvm::PassBuilder &PB, PhaseCallback Callback) {
+#if LLVM_VERSION_MAJOR >= 20
+  PB.registerOptimizerEarlyEPCallback([Callback](llvm::ModulePassManager &MPM,
+                                                 llvm::OptimizationLevel Level,
+                                                 llvm::ThinOrFullLTOPhase Phase) {
+    Callback(MPM, Level, Phase == llvm::ThinOrFullLTOPhase::FullLTOPreLink);
+  });
+#else
+  PB.registerOptimizerEarlyEPCallback(
+      [Callback](llvm::ModulePassManager &MPM, llvm::OptimizationLevel Level) {
+        Callback(MPM, Level, false);
+      });
+#endif
 }
 
 inline void registerOptimizerLast(llvm::PassBuilder &PB, ModuleCallback Callback) {

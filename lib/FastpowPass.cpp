@@ -60,7 +60,8 @@ std::string loweringName(const Plan &Pl) {
   StringRef Name = Pl.Wide                       ? "integer-wide"
                    : Pl.Rung == RungId::Paper ? "integer"
                                               : Pl.row().Name;
-  return (Pl.guarded() ? "guarded-inline-" : "inline-") + Name.str();
+  return (Pl.guarded() ? "guarded-inline-" : "inline-") + Name.str() +
+         (Pl.Fused ? "-fma" : "");
 }
 
 std::string exponentText(const Plan &Pl) {

@@ -98,6 +98,9 @@ public:
   Real fsubFrom(float C, Real A) { return B.CreateFSub(litReal(C), A); }
   Real fsub(Real A, Real C) { return B.CreateFSub(A, C); }
   Real faddConst(Real A, float C) { return B.CreateFAdd(A, litReal(C)); }
+  Real fmaConst(Real A, Real X, float C) {
+    return B.CreateIntrinsic(llvm::Intrinsic::fma, {A->getType()}, {A, X, litReal(C)});
+  }
   Real fmulConst(Real A, float C) { return B.CreateFMul(A, litReal(C)); }
   Bool realAbsBelow(Real A, float C) {
     // Two ordered compares, as the reference spells it (false for NaN).

@@ -133,10 +133,28 @@ void foldGuard(const Guard &G) {
   DeleteDeadBlock(G.ColdBB);
 }
 
+/// The wrapper's original call, or null where something reshaped the
+/// wrapper (then the sequence, which the user opted into, stays).
+CallInst *originalCall(Function &W, const CallInst &Choice) {
+  auto *Ret = dyn_cast<ReturnInst>(W.getEntryBlock().getTerminator());
+  auto *Inner = Ret ? dyn_cast_or_null<CallInst>(Ret->getReturnValue()) : nullptr;
+  if (!Inner || Choice.arg_size() != Inner->arg_size() + 1)
+    return nullptr;
+  for (unsigned I = 0; I < Inner->arg_size(); ++I)
+    if (Inner->getArgOperand(I) != W.getArg(I + 1))
+      return nullptr;
+  return Inner;
+}
+
 /// Puts the original call back in place of the choice \p Choice, and
 /// deletes the sequence and its guard.
 void putCallBack(CallInst &Choice, Function &W) {
-  auto *Inner = cast<CallInst>(W.getEntryBlock().getTerminator()->getOperand(0));
+  CallInst *Inner = originalCall(W, Choice);
+  if (!Inner) {
+    Choice.replaceAllUsesWith(Choice.getArgOperand(0));
+    Choice.eraseFromParent();
+    return;
+  }
   auto *Call = cast<CallInst>(Inner->clone());
   for (unsigned I = 0; I < Call->arg_size(); ++I)
     Call->setArgOperand(I, Choice.getArgOperand(I + 1));
@@ -156,7 +174,9 @@ void putCallBack(CallInst &Choice, Function &W) {
 void reportPutBack(CallInst &Choice, Function &W, unsigned Copies) {
   Function &F = *Choice.getFunction();
   OptimizationRemarkEmitter ORE(&F);
-  auto *Inner = cast<CallInst>(W.getEntryBlock().getTerminator()->getOperand(0));
+  CallInst *Inner = originalCall(W, Choice);
+  if (!Inner)
+    return;
   ORE.emit([&] {
     OptimizationRemarkMissed R("fastpow", "NotVectorized", userLocation(&Choice),
                                Choice.getParent());

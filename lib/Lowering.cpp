@@ -134,7 +134,7 @@ Value *emitDatapath(IRBuilderBase &B, const PowCall &P, const Plan &Pl) {
     Value *Bits = B.CreateBitCast(X, WordTy, "fastpow.x");
     Value *S = floatExponent(B, P, Pl, X->getType());
     const PolyRung *Poly = Pl.row().Poly;
-    Value *R = Poly ? fastpowPolyBits(O, Bits, S, *Poly, Pl.Facts)
+    Value *R = Poly ? fastpowPolyBits(O, Bits, S, *Poly, Pl.Facts, Pl.Fused)
                     : fastpowFmulBits(O, Bits, S, Pl.Facts);
     return B.CreateBitCast(R, X->getType(), "fastpow");
   }

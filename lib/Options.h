@@ -50,6 +50,9 @@ struct FastpowOptions {
   /// condition that the loop vectorizes, decided by fastpow-finalize after
   /// the vectorizer (clang's pipeline; opt emits the sequence).
   bool DeferLoopChoice = false;
+  /// Leave such calls to a later run instead (clang's early run: its
+  /// wrappers would meet the interprocedural passes before the vectorizer).
+  bool LeaveLoopChoices = false;
   /// A scene file (fastpow/Scene.h): a promise about the calls whose
   /// exponent is run-time or one of the scene's, which then take the
   /// scene's base range and exponent range as facts.

@@ -39,6 +39,9 @@ struct Plan {
   /// log times 16.16) for a constant s in [256, 65536).
   RungId Rung = RungId::Fmul;
   bool Wide = false;
+  /// A polynomial rung's fused form (one FMA a Horner term), where the
+  /// target has fast FMA (fastpowf_rung_fused is its reference).
+  bool Fused = false;
 
   // Run-time checks the facts did not settle (Strategy::Datapath); any of
   // them failing takes the original call on a cold path.

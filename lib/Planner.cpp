@@ -88,6 +88,19 @@ ExponentArms exponentArms(const Value *S) {
   return Arms;
 }
 
+/// Whether \p Ty's fused multiply-add costs no more than its multiply on
+/// this (known) target: an FMA unit, not a library call.
+bool hasFastFMA(const TargetTransformInfo &TTI, Type *Ty, const Module &M) {
+  if (compat::targetTriple(M).getArch() == Triple::UnknownArch)
+    return false;
+  IntrinsicCostAttributes FMA(Intrinsic::fma, Ty, {Ty, Ty, Ty});
+  double Fused = compat::costValue(
+      TTI.getIntrinsicInstrCost(FMA, TargetTransformInfo::TCK_RecipThroughput));
+  double Mul = compat::costValue(
+      TTI.getArithmeticInstrCost(Instruction::FMul, Ty, TargetTransformInfo::TCK_RecipThroughput));
+  return Fused <= Mul;
+}
+
 std::string baseGaps(const FPRange &Base) {
   SmallVector<StringRef, 3> Gaps;
   if (Base.MayBeNaN)
@@ -272,6 +285,7 @@ struct CostContext {
   bool InLoop = false;
   bool Enforce = true;  // The cost model is on.
   bool Defer = false;   // Loop choices are resolved after the vectorizer.
+  bool LeaveChoices = false; // ... by a later run of the pass.
   double MinGain = DefaultMinGain;
 };
 
@@ -315,6 +329,9 @@ static Decision costed(const PowCall &P, Plan Pl, const TargetTransformInfo &TTI
     unsigned VF = Bits / Ty->getScalarSizeInBits();
     double PerLane = VF > 1 ? loweringCost(P, Pl, TTI, VF).Throughput / VF : HUGE_VAL;
     if (PerLane * Ctx.MinGain <= Pl.CallCost) {
+      if (Ctx.LeaveChoices)
+        return Decision::leave("LaterRun", "it pays only if the loop vectorizes, which "
+                                           "the optimizer's run of the pass decides");
       Pl.OnlyIfVectorized = Ctx.Defer;
       // powi's scalar exponent has no lane-wise variant: it stays inline.
       Pl.Shared = Pl.OnlyIfVectorized && !P.hasIntegerExponent() &&
@@ -379,6 +396,7 @@ Decision planPow(const PowCall &P, const TargetLibraryInfo &TLI,
   // no margin applies unless one is given.
   Ctx.Enforce = Opts.UseCostModel && !(OptedIn && !Opts.MinGain);
   Ctx.Defer = Opts.DeferLoopChoice;
+  Ctx.LeaveChoices = Opts.LeaveLoopChoices;
   Ctx.MinGain = Opts.MinGain.value_or(DefaultMinGain);
   auto costedPlan = [&](const Plan &Candidate) { return costed(P, Candidate, TTI, Ctx); };
   FastMathFlags FMF = cast<FPMathOperator>(P.Call)->getFastMathFlags();
@@ -462,16 +480,25 @@ Decision planPow(const PowCall &P, const TargetLibraryInfo &TLI,
                      Ty->isVectorTy(), NoRungWhy);
   if (Candidates.empty())
     return Decision::leave("NoRungWithinBudget", NoRungWhy);
+  // A polynomial rung also has its fused form where the target has fast FMA:
+  // the cheaper of the two is emitted.
+  bool FastFMA = hasFastFMA(TTI, Ty, *P.Call->getModule());
   std::optional<Decision> Best, FirstLeft;
-  for (RungId R : Candidates) {
-    Decision D = planWithRung(P, Pl, Base, S, KeepBelowOneExact, Sc, R, Opts, costedPlan);
-    if (D.MissedName) {
-      if (!FirstLeft)
-        FirstLeft = std::move(D);
-    } else if (!Best || D.P.FastCost < Best->P.FastCost) {
-      Best = std::move(D);
+  for (RungId R : Candidates)
+    for (bool Fused : {false, true}) {
+      if (Fused && (!rung(R).Poly || !FastFMA))
+        continue;
+      Plan Candidate = Pl;
+      Candidate.Fused = Fused;
+      Decision D =
+          planWithRung(P, Candidate, Base, S, KeepBelowOneExact, Sc, R, Opts, costedPlan);
+      if (D.MissedName) {
+        if (!FirstLeft)
+          FirstLeft = std::move(D);
+      } else if (!Best || D.P.FastCost < Best->P.FastCost) {
+        Best = std::move(D);
+      }
     }
-  }
   return Best ? std::move(*Best) : std::move(*FirstLeft);
 }
 

@@ -166,7 +166,7 @@ const bool HostMatches = [] {
 /// The early run only takes what the IR already proves: a clamp in a helper
 /// not yet inlined would otherwise get a guard it does not need. The late
 /// run applies the policy and reports.
-static FastpowOptions pipelineOptions(bool Late) {
+static FastpowOptions pipelineOptions(bool Late, bool LTOPreLink = false) {
   const CommandLine &CL = *commandLine();
   FastpowOptions Opts;
   Opts.Policy = Late ? CL.Policy.getValue() : MissingFactPolicy::Leave;
@@ -195,8 +195,11 @@ static FastpowOptions pipelineOptions(bool Late) {
   if (CL.MinGain.getNumOccurrences())
     Opts.MinGain = CL.MinGain.getValue();
   // After the vectorizer fastpow-finalize puts back the calls whose loops
-  // stayed scalar (LoopChoice.h).
-  Opts.DeferLoopChoice = true;
+  // stayed scalar (LoopChoice.h); the early run leaves them to the late one,
+  // and before a full-LTO link (no vectorizer until then) the sequence is
+  // emitted inline, as the link's vectorizer needs it.
+  Opts.DeferLoopChoice = Late && !LTOPreLink;
+  Opts.LeaveLoopChoices = !Late;
   Opts.MaxChainMultiplies = CL.MaxChain;
   Opts.OptInOnly = !CL.FastSpecular;
   Opts.ReportMissed = Late;
@@ -242,11 +245,11 @@ static void registerCallbacks(PassBuilder &PB) {
             FastpowPass(pipelineOptions(/*Late=*/false))));
       });
   compat::registerOptimizerEarly(
-      PB, [](ModulePassManager &MPM, OptimizationLevel) {
+      PB, [](ModulePassManager &MPM, OptimizationLevel, bool LTOPreLink) {
         // The late run reports once per source call across the module.
         auto Remarks = std::make_shared<RemarkQueue>();
         MPM.addPass(createModuleToFunctionPassAdaptor(
-            FastpowPass(pipelineOptions(/*Late=*/true), Remarks)));
+            FastpowPass(pipelineOptions(/*Late=*/true, LTOPreLink), Remarks)));
         MPM.addPass(FastpowEmitRemarksPass(Remarks));
         MPM.addPass(FastpowWidenColdPass());
       });

@@ -170,7 +170,7 @@ std::string encodePlan(const Plan &Pl) {
   OS << "how=" << int(Pl.How) << ";double=" << bit(Pl.IsDouble)
      << ";const=" << bit(Pl.ExponentIsConstant) << ";s=" << format("%a", Pl.Exponent)
      << ";fixed=" << Pl.Fixed << ";chain=" << Pl.ChainN << ";rung=" << int(Pl.Rung)
-     << ";wide=" << bit(Pl.Wide) << ";guard=" << bit(Pl.GuardLow) << bit(Pl.GuardHigh)
+     << ";wide=" << bit(Pl.Wide) << ";fused=" << bit(Pl.Fused) << ";guard=" << bit(Pl.GuardLow) << bit(Pl.GuardHigh)
      << bit(Pl.GuardNaN) << bit(Pl.GuardExponent) << bit(Pl.GuardExponentAtLeastOne)
      << ";facts=" << bit(F.BaseMayBeNegative) << bit(F.BaseMayBeAboveOne)
      << bit(F.BaseMayBeNaN) << bit(F.BaseMayBeSubnormal) << bit(F.BaseMayBeZero)
@@ -212,6 +212,8 @@ std::optional<Plan> decodePlan(StringRef Text) {
       Ok = !V.getAsInteger(10, N) && N < NumRungs && (Pl.Rung = RungId(N), true);
     else if (K == "wide")
       Ok = Bits(V, {&Pl.Wide});
+    else if (K == "fused")
+      Ok = Bits(V, {&Pl.Fused});
     else if (K == "guard")
       Ok = Bits(V, {&Pl.GuardLow, &Pl.GuardHigh, &Pl.GuardNaN, &Pl.GuardExponent,
                     &Pl.GuardExponentAtLeastOne});
@@ -225,7 +227,7 @@ std::optional<Plan> decodePlan(StringRef Text) {
       return std::nullopt;
     ++Fields;
   }
-  if (Fields != 10)
+  if (Fields != 11)
     return std::nullopt;
   return Pl;
 }

@@ -102,6 +102,17 @@ float fastpowf_rung(int R, float Base, float S) {
   return floatOf(fastpow_rung_bits(R, bitsOf(Base), S));
 }
 
+uint32_t fastpow_rung_bits_fused(int R, uint32_t BaseBits, float S) {
+  if (!validRung(R) || !Rungs[R].Poly)
+    return fastpow_rung_bits(R, BaseBits, S);
+  ScalarOps O;
+  return fastpowPolyBits(O, BaseBits, S, *Rungs[R].Poly, SiteFacts(), /*Fused=*/true);
+}
+
+float fastpowf_rung_fused(int R, float Base, float S) {
+  return floatOf(fastpow_rung_bits_fused(R, bitsOf(Base), S));
+}
+
 double fastpow_f64_fixed(double Base, uint32_t SFixed) {
   uint64_t Bits;
   std::memcpy(&Bits, &Base, sizeof Bits);

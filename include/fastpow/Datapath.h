@@ -311,15 +311,17 @@ inline constexpr PolyRung Poly5Rung{poly::Log5, 5, poly::Exp4, 5};
 inline constexpr PolyRung Poly6Rung{poly::Log6, 6, poly::Exp4, 5};
 
 /// C[0] + X * (C[1] + X * (...)) by Horner's rule, one multiply and one add
-/// a term (no FMA, so that every backend rounds alike). (Pairing the terms
-/// in X^2 halves the dependent chain, but its rounding breaks monotonicity
-/// by an ulp next to the log's reduction boundary; this order keeps it.)
+/// a term, each rounded; or \p Fused, one fused multiply-add a term, rounded
+/// once (fmaf, correctly rounded everywhere, so both backends still agree).
+/// (Pairing the terms in X^2 halves the dependent chain, but its rounding
+/// breaks monotonicity by an ulp next to the log's reduction boundary; this
+/// order keeps it.)
 template <class Ops>
 typename Ops::Real polynomial(Ops &O, typename Ops::Real X, const float *C,
-                              unsigned Terms) {
+                              unsigned Terms, bool Fused) {
   auto Acc = O.litReal(C[Terms - 1]);
   for (unsigned I = Terms - 1; I-- > 0;)
-    Acc = O.faddConst(O.fmul(Acc, X), C[I]);
+    Acc = Fused ? O.fmaConst(Acc, X, C[I]) : O.faddConst(O.fmul(Acc, X), C[I]);
   return Acc;
 }
 
@@ -329,7 +331,7 @@ typename Ops::Real polynomial(Ops &O, typename Ops::Real X, const float *C,
 /// (x^s = 2^(s log2 x) multiplies its error by s).
 template <class Ops>
 typename Ops::Real negLogPoly(Ops &O, typename Ops::Word Mag,
-                              const SiteFacts &F, const PolyRung &R) {
+                              const SiteFacts &F, const PolyRung &R, bool Fused) {
   auto Normal = Mag;
   auto ExtraLog = O.lit(0);
   if (F.BaseMayBeSubnormal) { // As in negLogOfFloat: m * 2^-149.
@@ -341,7 +343,7 @@ typename Ops::Real negLogPoly(Ops &O, typename Ops::Word Mag,
   auto K = O.ashr(O.sub(Normal, O.lit(poly::ReductionBits)), 23);
   auto MBits = O.sub(Normal, O.shl(K, 23));
   auto T = O.name(O.faddConst(O.bitsToReal(MBits), -1.0f), "fastpow.t");
-  auto P = polynomial(O, T, R.Log, R.LogTerms);
+  auto P = polynomial(O, T, R.Log, R.LogTerms, Fused);
   auto Log2M = O.fmul(P, T);
   auto IntPart = O.toReal(O.sub(ExtraLog, K));
   return O.name(O.fsub(IntPart, Log2M), "fastpow.neglog");
@@ -354,12 +356,12 @@ typename Ops::Real negLogPoly(Ops &O, typename Ops::Word Mag,
 /// the only NaN product is 0 * inf, at x = 1, whose power is 1.
 template <class Ops>
 typename Ops::Word powOfNegLogPoly(Ops &O, typename Ops::Real NegLog,
-                                   typename Ops::Real S, const PolyRung &R) {
+                                   typename Ops::Real S, const PolyRung &R, bool Fused) {
   auto Product = O.name(O.fmul(NegLog, S), "fastpow.product");
   auto Clamped = O.minReal(O.maxReal(Product, 0.0f), 126.0f);
   auto N = O.name(O.truncToWord(Clamped), "fastpow.n");
   auto Y = O.fsub(Clamped, O.toReal(N)); // Exact.
-  auto Q = polynomial(O, Y, R.Exp, R.ExpTerms);
+  auto Q = polynomial(O, Y, R.Exp, R.ExpTerms, Fused);
   auto Bits = O.sub(O.realToBits(Q), O.shl(N, 23));
   auto Underflow = O.ult(O.lit(125), N);
   return O.select(Underflow, O.lit(0), Bits);
@@ -372,9 +374,9 @@ typename Ops::Word powOfNegLogPoly(Ops &O, typename Ops::Real NegLog,
 template <class Ops>
 typename Ops::Word fastpowPolyBits(Ops &O, typename Ops::Word X,
                                    typename Ops::Real S, const PolyRung &R,
-                                   const SiteFacts &F = SiteFacts()) {
+                                   const SiteFacts &F = SiteFacts(), bool Fused = false) {
   auto Mag = O.name(O.band(X, O.lit(k::MagMask)), "fastpow.mag");
-  auto Result = powOfNegLogPoly(O, negLogPoly(O, Mag, F, R), S, R);
+  auto Result = powOfNegLogPoly(O, negLogPoly(O, Mag, F, R, Fused), S, R, Fused);
   SiteFacts Cases = F;
   Cases.BaseMayBeOne = false;
   Cases.ExponentMayBeZero = F.ExponentMayBeZero && F.BaseMayBeZero;

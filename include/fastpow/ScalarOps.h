@@ -10,6 +10,7 @@
 
 #include "fastpow/FloatBits.h"
 
+#include <cmath>
 #include <cstdint>
 
 namespace fastpow {
@@ -62,6 +63,7 @@ struct ScalarOps {
   static Real fsubFrom(float C, Real A) { return C - A; }
   static Real fsub(Real A, Real B) { return A - B; }
   static Real faddConst(Real A, float C) { return A + C; }
+  static Real fmaConst(Real A, Real X, float C) { return std::fma(A, X, C); }
   static Real fmulConst(Real A, float C) { return A * C; }
   static Bool realAbsBelow(Real A, float C) { return A < C && A > -C; }
   static Real selectReal(Bool C, Real T, Real F) { return C ? T : F; }

@@ -69,6 +69,10 @@ double fastpow_rung_max_rel_error(int rung); /* inf: unbounded */
 double fastpow_rung_exponent_limit(int rung);
 uint32_t fastpow_rung_bits(int rung, uint32_t base_bits, float s);
 float fastpowf_rung(int rung, float base, float s);
+/* A polynomial rung's fused form (one fmaf a Horner term), which the pass
+ * emits where the target has fast FMA; the other rungs' as above. */
+uint32_t fastpow_rung_bits_fused(int rung, uint32_t base_bits, float s);
+float fastpowf_rung_fused(int rung, float base, float s);
 
 /* Double base in [0, 1], 8.16 exponent; the result is a float widened.
  * fastpow_f64 converts s to float, then to 8.16. */

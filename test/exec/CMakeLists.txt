@@ -13,6 +13,15 @@ fastpow_compile_kernel(OUTPUT ${out}/kernels_paper.o SOURCE ${dir}/kernels.c
   PREFIX paper FLAGS -O2 -mllvm -fast-specular -mllvm -fast-specular-cost-model=false -mllvm -fast-specular-double
   -mllvm -fast-specular-variant=paper ${budget})
 set(rung_objects)
+# poly5 for a CPU with FMA: the fused form, against its own reference (the
+# test runs it where the CPU has FMA).
+fastpow_compile_kernel(OUTPUT ${out}/kernels_poly5fma.o SOURCE ${dir}/kernels.c
+  PREFIX poly5fma FLAGS -O2 -march=haswell -mllvm -fast-specular -mllvm -fast-specular-cost-model=false
+  -mllvm -fast-specular-double -mllvm -fast-specular-variant=poly5 ${budget})
+fastpow_compile_kernel(OUTPUT ${out}/kernels_std_poly5fma.o SOURCE ${dir}/kernels_std.cpp
+  PREFIX poly5fma FLAGS -O2 -march=haswell -mllvm -fast-specular -mllvm -fast-specular-cost-model=false
+  -mllvm -fast-specular-variant=poly5 ${budget})
+list(APPEND rung_objects ${out}/kernels_poly5fma.o ${out}/kernels_std_poly5fma.o)
 foreach(rung poly3 poly4 poly5 poly6)
   fastpow_compile_kernel(OUTPUT ${out}/kernels_${rung}.o SOURCE ${dir}/kernels.c
     PREFIX ${rung} FLAGS -O2 -mllvm -fast-specular -mllvm -fast-specular-cost-model=false -mllvm -fast-specular-double
@@ -37,7 +46,14 @@ fastpow_compile_kernel(OUTPUT ${out}/kernels_choice_vec.o SOURCE ${dir}/kernels_
   PREFIX choice_vec FLAGS -O2 -mllvm -fast-specular)
 fastpow_compile_kernel(OUTPUT ${out}/kernels_choice_scalar.o SOURCE ${dir}/kernels_choice.c
   PREFIX choice_scalar FLAGS -O2 -fno-vectorize -fno-slp-vectorize -mllvm -fast-specular)
+# The scope rule through -O2 and -O3: exponents below 1 that reach pow
+# through a select or a phi stay libm's.
+foreach(level O2 O3)
+  fastpow_compile_kernel(OUTPUT ${out}/kernels_scope_${level}.o SOURCE ${dir}/kernels_scope.c
+    PREFIX scope_${level} FLAGS -${level} -mllvm -fast-specular -mllvm -fast-specular-cost-model=false)
+endforeach()
 add_executable(fastpow_exec_test ExecTest.cpp
+  ${out}/kernels_scope_O2.o ${out}/kernels_scope_O3.o
   ${out}/kernels_choice_vec.o ${out}/kernels_choice_scalar.o
   ${out}/kernels_fast.o ${out}/kernels_paper.o ${out}/kernels_libm.o
   ${out}/kernels_std_fast.o ${out}/kernels_std_paper.o ${out}/kernels_std_libm.o

@@ -61,6 +61,7 @@ struct material {
 #define poly4_DECLARE(name, s) float poly4_##name(float); void poly4_row_##name(float *, const float *, int);
 #define poly5_DECLARE(name, s) float poly5_##name(float); void poly5_row_##name(float *, const float *, int);
 #define poly6_DECLARE(name, s) float poly6_##name(float); void poly6_row_##name(float *, const float *, int);
+#define poly5fma_DECLARE(name, s) float poly5fma_##name(float); void poly5fma_row_##name(float *, const float *, int);
 #define libm_DECLARE(name, s)                                                  \
   float libm_##name(float);                                                    \
   void libm_row_##name(float *, const float *, int);
@@ -72,12 +73,19 @@ BUILD_KERNELS(poly3)
 BUILD_KERNELS(poly4)
 BUILD_KERNELS(poly5)
 BUILD_KERNELS(poly6)
+BUILD_KERNELS(poly5fma)
 BUILD_KERNELS(libm)
 #define CHOICE_DECLARE(P)                                                      \
   void P##_clamped(float *, const float *, int);                               \
   void P##_below_only(float *, const float *, int);                            \
   void P##_invariant(float *, const float *, int, float);                      \
   float P##_reduction(const float *, int);
+#define SCOPE_DECLARE(P)                                                       \
+  float P##_gamma_branches(float, int);                                        \
+  float P##_gamma_select(float, int);                                          \
+  float P##_gamma_or_specular(float, float, int);
+SCOPE_DECLARE(scope_O2)
+SCOPE_DECLARE(scope_O3)
 CHOICE_DECLARE(choice_vec)
 CHOICE_DECLARE(choice_scalar)
 float fast_total_any(float);
@@ -165,9 +173,12 @@ struct Build {
   void (*RowBelowOnly)(float *, const float *, int), (*RowRaw)(float *, const float *, int);
   void (*RowInvariant)(float *, const float *, int, float);
   void (*RowPerElement)(float *, const float *, const int *, const float *, int);
+  bool Fused = false; // Built for a CPU with FMA: the polynomials' fused form.
 
   /// The reference of the datapath this build uses, s in its range.
-  float datapath(float X, float S) const { return fastpowf_rung(Rung, X, S); }
+  float datapath(float X, float S) const {
+    return Fused ? fastpowf_rung_fused(Rung, X, S) : fastpowf_rung(Rung, X, S);
+  }
   /// Whether a run-time exponent takes the fast path (8.16 below 256 for
   /// the paper's rung; the polynomials only check the sign).
   bool exponentInRange(float S) const {
@@ -187,6 +198,7 @@ struct Build {
 #define poly3_ENTRY(name, s) KERNEL_ENTRY(poly3, name, s)
 #define poly4_ENTRY(name, s) KERNEL_ENTRY(poly4, name, s)
 #define poly5_ENTRY(name, s) KERNEL_ENTRY(poly5, name, s)
+#define poly5fma_ENTRY(name, s) KERNEL_ENTRY(poly5fma, name, s)
 #define poly6_ENTRY(name, s) KERNEL_ENTRY(poly6, name, s)
 #define BUILD(P, Variant, Budget)                                              \
   Build {                                                                      \
@@ -196,11 +208,21 @@ struct Build {
         P##_row_below_only, P##_row_raw, P##_row_invariant, P##_row_per_element \
   }
 
-/// The default build (fmul, no budget), and one per named rung with a budget.
+/// The default build (fmul, no budget), and one per named rung with a budget;
+/// on a CPU with FMA also poly5 built for one (-march=haswell), which emits
+/// the fused form.
 std::vector<Build> builds() {
-  return {BUILD(fast, "fmul", false),  BUILD(paper, "paper", true),
+  std::vector<Build> All = {BUILD(fast, "fmul", false),  BUILD(paper, "paper", true),
           BUILD(poly3, "poly3", true), BUILD(poly4, "poly4", true),
           BUILD(poly5, "poly5", true), BUILD(poly6, "poly6", true)};
+  if (__builtin_cpu_supports("fma") && __builtin_cpu_supports("avx2")) {
+    Build Fused = BUILD(poly5fma, "poly5", true);
+    Fused.Fused = true;
+    All.push_back(Fused);
+  } else {
+    std::printf("-- no FMA on this CPU: the fused build is not run\n");
+  }
+  return All;
 }
 
 /// The reference for powf(clamp01(x), s) as the pass lowers it: a multiply
@@ -431,6 +453,46 @@ void checkLoopChoices(const std::vector<float> &All) {
   }
 }
 
+/// Exponents below 1 through selects and phis (kernels_scope.c): libm's
+/// bits without a budget; a run-time arm of at least 1 the sequence's.
+void checkScope(const std::vector<float> &All) {
+  std::vector<float> In(All.begin(), All.begin() + 1000000);
+  auto Fmul = [](float X, float S) { return fastpowf_rung(fastpow_rung_find("fmul"), X, S); };
+  struct Level {
+    const char *Name;
+    float (*Branches)(float, int), (*Select)(float, int), (*Mixed)(float, float, int);
+  };
+  for (const Level &L : {Level{"-O2", scope_O2_gamma_branches, scope_O2_gamma_select,
+                               scope_O2_gamma_or_specular},
+                         Level{"-O3", scope_O3_gamma_branches, scope_O3_gamma_select,
+                               scope_O3_gamma_or_specular}}) {
+    for (int C : {0, 1}) {
+      char Name[48];
+      std::snprintf(Name, sizeof Name, "gamma_branches %s c=%d", L.Name, C);
+      expectSameBits("scope: select of gammas == libm", Name, In,
+                     [&](float X) { return L.Branches(X, C); },
+                     [&](float X) { return ::powf(fast_clamp(X), C ? 0.5f : 1 / 2.2f); });
+      std::snprintf(Name, sizeof Name, "gamma_select %s linear=%d", L.Name, C);
+      expectSameBits("scope: select of gammas == libm", Name, In,
+                     [&](float X) { return L.Select(X, C); },
+                     [&](float X) { return ::powf(fast_clamp(X), C ? 0.8f : 0.4545f); });
+    }
+    for (float S : {0.25f, 0.0f, 1.0f, 24.6f}) {
+      char Name[48];
+      std::snprintf(Name, sizeof Name, "gamma_or_specular %s s=%g", L.Name, S);
+      expectSameBits("scope: gamma arm libm, s >= 1 reference", Name, In,
+                     [&](float X) { return L.Mixed(X, S, 0); },
+                     [&](float X) {
+                       float C = fast_clamp(X);
+                       return S >= 1 ? Fmul(C, S) : ::powf(C, S);
+                     });
+      expectSameBits("scope: gamma arm libm, s >= 1 reference", Name, In,
+                     [&](float X) { return L.Mixed(X, S, 1); },
+                     [&](float X) { return ::powf(fast_clamp(X), 0.4545f); });
+    }
+  }
+}
+
 void checkTotal(const std::vector<float> &In) {
   // The total policy: the reference's bits for every input.
   expectSameBits("total: reference", "total_any", In, fast_total_any,
@@ -472,8 +534,8 @@ int main(int argc, char **argv) {
   for (const Build &B : builds()) {
     bool Segments = B.Rung <= 1; // paper and fmul.
     const std::vector<float> &In = Segments ? All : Fewer;
-    std::printf("-- -fast-specular-variant=%s%s\n", B.Variant,
-                B.Budget ? " with an error budget" : "");
+    std::printf("-- -fast-specular-variant=%s%s%s\n", B.Variant,
+                B.Budget ? " with an error budget" : "", B.Fused ? ", -march=haswell (fused)" : "");
     for (const ConstantKernel &K : B.Kernels) {
       checkConstantKernel(B, K, In);
       if (K.S != 0 && (B.Budget || K.S >= 1)) // (Else left to libm.)
@@ -494,6 +556,7 @@ int main(int argc, char **argv) {
                  [](float D) { return ::powf(D > 0.f ? D : 0.f, 47.3f); });
   checkTotal(In);
   checkLoopChoices(In);
+  checkScope(In);
   checkErrno();
   std::printf("exec: %u passed, %u failed\n", Passed, Failed);
   return Failed ? 1 : 0;

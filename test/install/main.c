@@ -6,15 +6,20 @@
 #include <math.h>
 #include <stdio.h>
 
-float shade_specular(float cos_alpha);
+void shade_specular(float *restrict out, const float *restrict cos_alpha, int n);
 
 /* The whole target is compiled with -fast-specular; this function opts out,
  * so its powf is libm's. */
 FASTPOW_DISABLE int main(void) {
+  enum { N = 4097 };
+  static float in[N], out[N];
+  for (int i = 0; i < N; ++i)
+    in[i] = i / 4096.0f;
+  shade_specular(out, in, N);
   int differ = 0;
-  for (int i = 0; i <= 4096; ++i) {
-    float x = i / 4096.0f;
-    float got = shade_specular(x), want = fastpowf_fmul(x, 24.6f);
+  for (int i = 0; i < N; ++i) {
+    float x = in[i];
+    float got = out[i], want = fastpowf_fmul(x, 24.6f);
     if (got != want) {
       printf("x = %a: got %a, the reference %a\n", x, got, want);
       return 1;

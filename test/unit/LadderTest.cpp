@@ -15,23 +15,51 @@
 
 #include <cmath>
 #include <string>
+#include <tuple>
 
 using namespace fastpow;
 
 namespace {
 
-class Ladder : public ::testing::TestWithParam<int> {
+/// A rung, and whether its fused form (one FMA a Horner term): both must
+/// keep the rung's bounds and pass the stiff suite.
+class Ladder : public ::testing::TestWithParam<std::tuple<int, bool>> {
 protected:
-  const Rung &row() const { return Rungs[GetParam()]; }
-  float eval(float X, float S) const { return fastpowf_rung(GetParam(), X, S); }
+  int id() const { return std::get<0>(GetParam()); }
+  bool fused() const { return std::get<1>(GetParam()); }
+  const Rung &row() const { return Rungs[id()]; }
+  float eval(float X, float S) const {
+    return fused() ? fastpowf_rung_fused(id(), X, S) : fastpowf_rung(id(), X, S);
+  }
+  void SetUp() override {
+    if (fused() && !row().Poly)
+      GTEST_SKIP() << "only the polynomial rungs have a fused form";
+  }
 };
 
-std::string rungName(const ::testing::TestParamInfo<int> &I) { return Rungs[I.param].Name; }
+std::string rungName(const ::testing::TestParamInfo<std::tuple<int, bool>> &I) {
+  return std::string(Rungs[std::get<0>(I.param)].Name) + (std::get<1>(I.param) ? "_fused" : "");
+}
 
 TEST_P(Ladder, TableAndRuntimeAgree) {
-  EXPECT_STREQ(fastpow_rung_name(GetParam()), row().Name);
-  EXPECT_EQ(fastpow_rung_find(row().Name), GetParam());
-  EXPECT_EQ(fastpow_rung_max_abs_error(GetParam()), row().MaxAbsError);
+  EXPECT_STREQ(fastpow_rung_name(id()), row().Name);
+  EXPECT_EQ(fastpow_rung_find(row().Name), id());
+  EXPECT_EQ(fastpow_rung_max_abs_error(id()), row().MaxAbsError);
+}
+
+TEST_P(Ladder, FusedFormDiffersOnlyInRounding) {
+  if (!fused())
+    GTEST_SKIP();
+  // Not the same bits (it rounds once less a term), but within an ulp or
+  // two of the same result over [0, 1].
+  unsigned Differ = 0;
+  for (uint32_t B = 0x00800000u; B <= 0x3F800000u; B += 4099) {
+    float X = stiff::floatOfBits(B);
+    float A = fastpowf_rung(id(), X, 24.6f), F = eval(X, 24.6f);
+    Differ += A != F;
+    EXPECT_NEAR(A, F, 4e-7f + 1e-6f * A) << "x = " << X;
+  }
+  EXPECT_GT(Differ, 0u);
 }
 
 TEST_P(Ladder, PassesTheStiffSuite) {
@@ -84,7 +112,10 @@ TEST_P(Ladder, PolynomialsHoldForAnyExponent) {
   }
 }
 
-INSTANTIATE_TEST_SUITE_P(Rungs, Ladder, ::testing::Range(0, int(NumRungs)), rungName);
+INSTANTIATE_TEST_SUITE_P(Rungs, Ladder,
+                         ::testing::Combine(::testing::Range(0, int(NumRungs)),
+                                            ::testing::Bool()),
+                         rungName);
 
 TEST(Ladder, RungsGrowMoreAccurate) {
   for (unsigned I = 2; I < NumRungs && !Rungs[I].GPUOnly; ++I)

@@ -11,17 +11,20 @@ set(dir ${CMAKE_CURRENT_SOURCE_DIR})
 set(out ${CMAKE_CURRENT_BINARY_DIR})
 list(JOIN FASTPOW_CLANG_PLUGIN_FLAGS " " FASTPOW_CLANG_PLUGIN_FLAGS_STR)
 set(flags -O2 -I${dir})
+# The experiment is the algorithm's images: the cost model, which keeps
+# powf in this scalar pixel loop on x86-64 (it does not pay there), is off.
+set(fast_flags -mllvm -fast-specular -mllvm -fast-specular-cost-model=false)
 set(objs)
 fastpow_compile_kernel(OUTPUT ${out}/shade_libm.o SOURCE ${dir}/shade.c PREFIX libm
   FLAGS ${flags} DEPENDS ${dir}/scene_abi.h ${dir}/phong.h)
 fastpow_compile_kernel(OUTPUT ${out}/shade_fast.o SOURCE ${dir}/shade.c PREFIX fast
-  FLAGS ${flags} -mllvm -fast-specular DEPENDS ${dir}/scene_abi.h)
+  FLAGS ${flags} ${fast_flags} DEPENDS ${dir}/scene_abi.h)
 list(APPEND objs ${out}/shade_libm.o ${out}/shade_fast.o)
 set(scenes_inc "")
 foreach(scene ball-s10 ball-s60 materials)
   string(REPLACE "-" "_" id ${scene})
   set(file ${dir}/scenes/${scene}.scene)
-  set(scene_flags ${flags} -mllvm -fast-specular -mllvm -fast-specular-scene=${file})
+  set(scene_flags ${flags} ${fast_flags} -mllvm -fast-specular-scene=${file})
   fastpow_compile_kernel(OUTPUT ${out}/shade_${id}.o SOURCE ${dir}/shade.c PREFIX fast_${id}
     FLAGS ${scene_flags} DEPENDS ${dir}/scene_abi.h ${dir}/phong.h ${file})
   # The same compile's remarks: what each call site emits for this scene.

@@ -36,6 +36,18 @@ file(WRITE ${out}/rungs.inc.tmp "${rungs_inc}")
 configure_file(${out}/rungs.inc.tmp ${out}/rungs.inc COPYONLY)
 
 set(objs)
+# The rungs at the peers' facts (no exponent guard): -O3 -march=native with
+# scenes/equal-facts.scene, the column the Pareto front is drawn on. Where
+# the CPU has FMA the polynomial rungs emit their fused form.
+foreach(rung ${rungs})
+  set(obj ${out}/rung_${rung}_facts.o)
+  fastpow_compile_kernel(OUTPUT ${obj} SOURCE ${dir}/rung_kernels.c PREFIX ${rung}_facts
+    FLAGS ${flags_native} -mllvm -fast-specular -mllvm -fast-specular-variant=${rung}
+          -mllvm -fast-specular-max-abs-error=1 -mllvm -fast-specular-cost-model=false
+          -mllvm -fast-specular-scene=${dir}/scenes/equal-facts.scene
+    DEPENDS ${dir}/scenes/equal-facts.scene)
+  list(APPEND objs ${obj})
+endforeach()
 foreach(set ${flagsets})
   foreach(rung ${rungs})
     set(obj ${out}/rung_${rung}_${set}.o)

@@ -55,7 +55,8 @@ using PrepareFn = void (*)(float);
   DECLARE_PEER_SET(O3, p) DECLARE_PEER_SET(native, p) DECLARE_PEER_SET(novec, p)
 extern "C" {
 #define FASTPOW_RUNG(r)                                                        \
-  DECLARE_RUNG_SET(r, O3) DECLARE_RUNG_SET(r, native) DECLARE_RUNG_SET(r, novec)
+  DECLARE_RUNG_SET(r, O3) DECLARE_RUNG_SET(r, native) DECLARE_RUNG_SET(r, novec) \
+  DECLARE_RUNG_SET(r, facts)
 #include "rungs.inc"
 #undef FASTPOW_RUNG
 PEERS(DECLARE_PEER)
@@ -96,8 +97,11 @@ void progress(const char *Fmt, const std::string &A) {
   std::fflush(stderr);
 }
 
+/// VecFacts: the vectorized -O3 -march=native loop at equal facts: the
+/// peers as they are, the rungs built with scenes/equal-facts.scene (no
+/// exponent guard, which the peers do not have either).
 struct Speed {
-  double ScalarThroughput = 0, ScalarLatency = 0, VecO3 = 0, VecNative = 0;
+  double ScalarThroughput = 0, ScalarLatency = 0, VecO3 = 0, VecNative = 0, VecFacts = 0;
 };
 
 struct Accuracy {
@@ -113,6 +117,7 @@ struct Worst {
 struct Method {
   std::string Name, Kind, Note;
   LoopFn Loop[3] = {}; // -O3, -O3 -march=native, -O3 without vectorizing.
+  LoopFn Facts = nullptr; // -O3 -march=native at equal facts (rungs).
   PrepareFn Prepare[3] = {};
   ChainFn Chain = nullptr; // Without vectorizing.
   int Rung = -1;
@@ -147,6 +152,7 @@ std::vector<Method> methods() {
     M.Rung = fastpow_rung_find(#r);                                            \
     M.Note = Rungs[M.Rung].Summary;                                            \
     M.Loop[0] = r##_O3_loop, M.Loop[1] = r##_native_loop, M.Loop[2] = r##_novec_loop; \
+    M.Facts = r##_facts_loop;                                                  \
     M.Chain = r##_novec_chain;                                                 \
     M.Limit = Rungs[M.Rung].ExponentLimit;                                     \
     M.Boundaries = Rungs[M.Rung].Poly ? stiff::polyBoundaries() : stiff::segmentBoundaries(); \
@@ -411,7 +417,7 @@ void measureSpeed(std::vector<Method> &Ms, size_t Baseline, bool Quick) {
     V = U(Rng);
   const int Rounds = Quick ? 3 : 11;
   // [method][column][round]
-  std::vector<std::array<std::vector<double>, 4>> T(Ms.size());
+  std::vector<std::array<std::vector<double>, 5>> T(Ms.size());
   for (int R = 0; R < Rounds; ++R) {
     progress("  speed, round %s\n", std::to_string(R + 1) + "/" + std::to_string(Rounds));
     for (size_t I = 0; I < Ms.size(); ++I) {
@@ -425,14 +431,17 @@ void measureSpeed(std::vector<Method> &Ms, size_t Baseline, bool Quick) {
       T[I][1].push_back(timeOnce([&] { Sink = M.Chain(0.5f, S, Steps); }, Steps));
       T[I][2].push_back(timeOnce([&] { M.Loop[0](X.data(), S, Y.data(), N); }, N));
       T[I][3].push_back(timeOnce([&] { M.Loop[1](X.data(), S, Y.data(), N); }, N));
+      LoopFn AtFacts = M.Facts ? M.Facts : M.Loop[1];
+      AtFacts(X.data(), S, Y.data(), N); // Warm.
+      T[I][4].push_back(timeOnce([&] { AtFacts(X.data(), S, Y.data(), N); }, N));
     }
   }
   for (size_t I = 0; I < Ms.size(); ++I) {
-    double *Time[4] = {&Ms[I].Time.ScalarThroughput, &Ms[I].Time.ScalarLatency,
-                       &Ms[I].Time.VecO3, &Ms[I].Time.VecNative};
-    double *Ratio[4] = {&Ms[I].Ratio.ScalarThroughput, &Ms[I].Ratio.ScalarLatency,
-                        &Ms[I].Ratio.VecO3, &Ms[I].Ratio.VecNative};
-    for (int C = 0; C < 4; ++C) {
+    double *Time[5] = {&Ms[I].Time.ScalarThroughput, &Ms[I].Time.ScalarLatency,
+                       &Ms[I].Time.VecO3, &Ms[I].Time.VecNative, &Ms[I].Time.VecFacts};
+    double *Ratio[5] = {&Ms[I].Ratio.ScalarThroughput, &Ms[I].Ratio.ScalarLatency,
+                        &Ms[I].Ratio.VecO3, &Ms[I].Ratio.VecNative, &Ms[I].Ratio.VecFacts};
+    for (int C = 0; C < 5; ++C) {
       std::vector<double> Ratios;
       for (int R = 0; R < Rounds; ++R)
         Ratios.push_back(T[Baseline][C][R] / T[I][C][R]);
@@ -465,20 +474,20 @@ Json heatmap(const Method &M) {
   return J;
 }
 
-/// Points that no other point beats in both time and error.
+/// Points that no other point beats in both time (at equal facts) and error.
 std::vector<const Method *> paretoFront(const std::vector<Method> &Ms) {
   std::vector<const Method *> Front;
   for (const Method &A : Ms) {
     bool Dominated = false;
     for (const Method &B : Ms)
-      if (&A != &B && B.Time.VecNative <= A.Time.VecNative && B.Acc.MaxAbs <= A.Acc.MaxAbs &&
-          (B.Time.VecNative < A.Time.VecNative || B.Acc.MaxAbs < A.Acc.MaxAbs))
+      if (&A != &B && B.Time.VecFacts <= A.Time.VecFacts && B.Acc.MaxAbs <= A.Acc.MaxAbs &&
+          (B.Time.VecFacts < A.Time.VecFacts || B.Acc.MaxAbs < A.Acc.MaxAbs))
         Dominated = true;
     if (!Dominated)
       Front.push_back(&A);
   }
   std::sort(Front.begin(), Front.end(), [](const Method *A, const Method *B) {
-    return A->Time.VecNative < B->Time.VecNative;
+    return A->Time.VecFacts < B->Time.VecFacts;
   });
   return Front;
 }
@@ -554,7 +563,7 @@ int main(int argc, char **argv) {
   // JSON (plot.py reads it), CSV and Markdown.
   Json J;
   J["machine"] = cpuName() + "; times are medians over rounds of the same run";
-  J["time_key"] = "vec_native";
+  J["time_key"] = "vec_facts";
   J["domain"] = D.Description;
   for (const Method &M : Ms) {
     Json E;
@@ -572,11 +581,13 @@ int main(int argc, char **argv) {
     E["ns"] = {{"scalar_throughput", M.Time.ScalarThroughput},
                {"scalar_latency", M.Time.ScalarLatency},
                {"vec_O3", M.Time.VecO3},
-               {"vec_native", M.Time.VecNative}};
+               {"vec_native", M.Time.VecNative},
+               {"vec_facts", M.Time.VecFacts}};
     E["ratio_to_powf"] = {{"scalar_throughput", M.Ratio.ScalarThroughput},
                           {"scalar_latency", M.Ratio.ScalarLatency},
                           {"vec_O3", M.Ratio.VecO3},
-                          {"vec_native", M.Ratio.VecNative}};
+                          {"vec_native", M.Ratio.VecNative},
+                          {"vec_facts", M.Ratio.VecFacts}};
     if (M.Rung >= 0) {
       E["bound_abs"] = Rungs[M.Rung].MaxAbsError;
       if (std::isfinite(Rungs[M.Rung].MaxRelError))
@@ -596,14 +607,15 @@ int main(int argc, char **argv) {
 
   std::ofstream Csv(OutDir + "/report.csv");
   Csv << "method,kind,max_abs,max_rel,rms,max_step,monotone_violations,special_failures,"
-         "stiff_passed,stiff_total,scalar_ns,latency_ns,vec_O3_ns,vec_native_ns\n";
+         "stiff_passed,stiff_total,scalar_ns,latency_ns,vec_O3_ns,vec_native_ns,"
+         "vec_facts_ns\n";
   for (const Json &E : J["methods"])
     Csv << E["name"].get<std::string>() << "," << E["kind"].get<std::string>() << ","
         << E["max_abs"] << "," << E["max_rel"] << "," << E["rms"] << "," << E["max_step"]
         << "," << E["monotone_violations"] << "," << E["special_failures"] << ","
         << E["stiff_passed"] << "," << E["stiff_total"] << "," << E["ns"]["scalar_throughput"]
         << "," << E["ns"]["scalar_latency"] << "," << E["ns"]["vec_O3"] << ","
-        << E["ns"]["vec_native"] << "\n";
+        << E["ns"]["vec_native"] << "," << E["ns"]["vec_facts"] << "\n";
 
   std::ostringstream Md;
   Md << "# Fastpow: error against run time\n\n"
@@ -612,15 +624,20 @@ int main(int argc, char **argv) {
      << "2^-12 of the base range. Times in ns per element (ratio to glibc powf in "
      << "the same run, higher is faster): scalar throughput and latency without "
      << "vectorizing, and the vectorized loop at -O3 and -O3 -march=native; "
-     << "s = 24.6 at run time, the base clamped to [0, 1].\n\n"
+     << "s = 24.6 at run time, the base clamped to [0, 1]. The rungs' columns carry "
+     << "the run-time exponent's guard, which no peer has; the last column is at equal "
+     << "facts: the rungs built with scenes/equal-facts.scene (no guard; the polynomial "
+     << "rungs' fused form where the CPU has FMA), the peers as they are.\n\n"
      << "| method | max abs | max rel | RMS | max step | non-monotone | exact cases | stiff "
-        "suite | scalar ns | latency ns | vec -O3 ns | vec native ns |\n"
-     << "|---|---|---|---|---|---|---|---|---|---|---|---|\n";
+        "suite | scalar ns | latency ns | vec -O3 ns | vec native ns | vec native, equal facts |\n"
+     << "|---|---|---|---|---|---|---|---|---|---|---|---|---|\n";
   for (const Method &M : Ms) {
     size_t Passed = std::count_if(M.Suite.begin(), M.Suite.end(),
                                   [](const stiff::Case &C) { return C.Passed; });
     bool OnFront = std::find(Front.begin(), Front.end(), &M) != Front.end();
-    Md << "| " << (M.Kind == "rung" ? "**" + M.Name + "**" : M.Name) << (OnFront ? " *" : "")
+    bool Stiff = Passed == M.Suite.size();
+    Md << "| " << (M.Kind == "rung" ? "**" + M.Name + "**" : M.Name)
+       << (OnFront ? (Stiff ? " *" : " * (!)") : "")
        << " | " << fmt("%.3g", M.Acc.MaxAbs) << " | " << fmt("%.3g", M.Acc.MaxRel) << " | "
        << fmt("%.3g", M.Acc.rms()) << " | " << fmt("%.3g", M.Acc.MaxStep) << " | "
        << M.Acc.MonotoneViolations << " | "
@@ -629,10 +646,12 @@ int main(int argc, char **argv) {
        << timeAndRatio(M.Time.ScalarThroughput, M.Ratio.ScalarThroughput) << " | "
        << timeAndRatio(M.Time.ScalarLatency, M.Ratio.ScalarLatency) << " | "
        << timeAndRatio(M.Time.VecO3, M.Ratio.VecO3) << " | "
-       << timeAndRatio(M.Time.VecNative, M.Ratio.VecNative) << " |\n";
+       << timeAndRatio(M.Time.VecNative, M.Ratio.VecNative) << " | "
+       << timeAndRatio(M.Time.VecFacts, M.Ratio.VecFacts) << " |\n";
   }
-  Md << "\nRungs in bold; * marks the Pareto front (vectorized -O3 -march=native time "
-        "against max abs error).\n";
+  Md << "\nRungs in bold; * marks the Pareto front (vectorized -O3 -march=native time at "
+        "equal facts against max abs error); (!) marks a method on it that fails part of "
+        "the stiff suite.\n";
   if (!Sc) {
     Md << "\n## Worst cases of the rungs\n\n"
        << "Found by searching every exponent s = k/32 in (0, 256) against every 32nd "
@@ -665,16 +684,25 @@ int main(int argc, char **argv) {
     Md << "\n";
   }
   Md << "\n## Pareto front\n\n";
-  for (const Method *M : Front)
+  Md << "At equal facts (vectorized, -O3 -march=native):\n\n";
+  for (const Method *M : Front) {
+    size_t Passed = std::count_if(M->Suite.begin(), M->Suite.end(),
+                                  [](const stiff::Case &C) { return C.Passed; });
     Md << "- " << M->Name << " (" << M->Kind << "): " << fmt("%.3g", M->Acc.MaxAbs) << " at "
-       << fmt("%.3g", M->Time.VecNative) << " ns\n";
+       << fmt("%.3g", M->Time.VecFacts) << " ns"
+       << (Passed == M->Suite.size()
+               ? std::string("")
+               : "; fails " + std::to_string(M->Suite.size() - Passed) + " of " +
+                     std::to_string(M->Suite.size()) + " stiff cases")
+       << "\n";
+  }
   // Does a peer beat every rung at once?
   for (const Method *P : Front) {
     if (P->Kind != "peer")
       continue;
     std::vector<std::string> Beaten;
     for (const Method &R : Ms)
-      if (R.Kind == "rung" && P->Time.VecNative < R.Time.VecNative && P->Acc.MaxAbs < R.Acc.MaxAbs)
+      if (R.Kind == "rung" && P->Time.VecFacts < R.Time.VecFacts && P->Acc.MaxAbs < R.Acc.MaxAbs)
         Beaten.push_back(R.Name);
     Md << "\n" << P->Name << " is on the front; it is both faster and more accurate than "
        << (Beaten.empty() ? std::string("no rung") : std::to_string(Beaten.size()) + " rung(s)");

@@ -1,7 +1,8 @@
 #!/usr/bin/python3
 """Checks a fastpow-report run (the ctest 'report-quick'): every rung is in
 the report, passes the whole stiff and extreme suite, makes every exact case
-exact, stays within its own bound, and the plots exist."""
+exact, stays within its own bound, every method is timed at equal facts
+(the front is drawn there), and the plots exist."""
 import json
 import os
 import sys
@@ -25,6 +26,11 @@ def main():
             problems.append(f"{m['name']}: max abs {m['max_abs']} above its bound {m['bound_abs']}")
         if "worst_search" in m and m["worst_search"]["error"] > m["bound_abs"]:
             problems.append(f"{m['name']}: the search found {m['worst_search']} above the bound")
+    for m in report["methods"]:
+        if not m["ns"].get("vec_facts", 0) > 0:
+            problems.append(f"{m['name']}: no time at equal facts")
+    if report.get("time_key") != "vec_facts" or not report.get("pareto_front"):
+        problems.append("the Pareto front is not drawn at equal facts")
     if len(report["methods"]) - len(rungs) < 10:
         problems.append("fewer than 10 peers")
     for png in ("error_vs_time.png", "heatmap.png"):

@@ -12,13 +12,13 @@ static inline float clamp01(float x) { return fminf(fmaxf(x, 0.f), 1.f); }
 // VEC: remark: vectorized loop
 // CHECK-LABEL: @shade_row(
 // CHECK-NOT:   call {{.*}}@powf
-// CHECK:       call <4 x float> @fastpow.seq.powf.[[SEQ:[0-9A-F]+]].N4(<4 x float> %{{.*}}, <4 x float> splat (float 0x4019666660000000))
+// CHECK:       call <4 x float> @fastpow.seq.powf.[[SEQ:[0-9A-F]+]].N4(<4 x float> %{{.*}}, <4 x float> {{splat \(float 0x4019666660000000\)|<float 0x4019666660000000, float 0x4019666660000000, float 0x4019666660000000, float 0x4019666660000000>}})
 // CHECK-NOT:   call {{.*}}@powf
 // CHECK:       ret void
 // CHECK:       define internal <4 x float> @fastpow.seq.powf.[[SEQ]].N4(
 // No 64-bit multiply: the product is formed in float, four lanes at once.
 // CHECK-NOT:   mul {{.*}}i64
-// CHECK:       fmul <4 x float> %{{.*}}, splat (float 0x4019666660000000)
+// CHECK:       fmul <4 x float> %{{.*}}, {{splat \(float 0x4019666660000000\)|<float 0x4019666660000000, float 0x4019666660000000, float 0x4019666660000000, float 0x4019666660000000>}}
 // CHECK-NOT:   call {{.*}}@powf
 // CHECK:       ret <4 x float>
 void shade_row(float *restrict out, const float *restrict in, int n) {
