@@ -480,6 +480,16 @@ Decision planPow(const PowCall &P, const TargetLibraryInfo &TLI,
                      Ty->isVectorTy(), NoRungWhy);
   if (Candidates.empty())
     return Decision::leave("NoRungWithinBudget", NoRungWhy);
+  // The cheapest scalar form for the target: outside loops, a constant
+  // exponent below 256 may take the paper's integer datapath instead of the
+  // default fmul (same segments, same bound; no conversions between the
+  // integer and float registers), where the target's costs say it is
+  // cheaper. In loops fmul stays: it is the one that vectorizes well.
+  if (!Opts.Rung && !Opts.hasBudget() && !Pl.IsDouble && !InLoop && !Ty->isVectorTy() &&
+      S && *S < PaperCore.ExponentLimit && Candidates.size() == 1 &&
+      Candidates[0] == RungId::Fmul &&
+      compat::targetTriple(*P.Call->getModule()).getArch() != Triple::UnknownArch)
+    Candidates.push_back(RungId::Paper);
   // A polynomial rung also has its fused form where the target has fast FMA:
   // the cheaper of the two is emitted.
   bool FastFMA = hasFastFMA(TTI, Ty, *P.Call->getModule());

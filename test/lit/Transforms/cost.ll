@@ -40,7 +40,8 @@ define float @clamped(float %x) {
 }
 
 ; On Intel the call costs more: the same sequence clears the margin.
-; REMARK: remark: <unknown>:0:0: replaced 'powf' (lowering inline-fmul, exponent 6.35, {{.*}}). {{[0-9]+}} instructions; cost {{[0-9]+}} against the call's 46 on Intel, latency {{[0-9]+}} against 74
+; (The paper's integer datapath is the cheaper scalar form there.)
+; REMARK: remark: <unknown>:0:0: replaced 'powf' (lowering inline-integer, exponent 6.35 = 0x06599a in 8.16, {{.*}}). {{[0-9]+}} instructions; cost {{[0-9]+}} against the call's 46 on Intel, latency {{[0-9]+}} against 74
 ; CHECK-LABEL: @clamped_intel(
 ; CHECK-NOT:   call float @powf
 define float @clamped_intel(float %x) #0 {

@@ -11,14 +11,16 @@
 
 #include <math.h>
 
+// Straight-line code with a constant exponent: the paper's integer datapath,
+// x86-64's cheaper scalar form (6.35 = 0x06599a in 8.16).
 // FAST-LABEL: @spec(
 // FAST-NOT:   call {{.*}}@powf
-// FAST:       fmul float %{{.*}}, 0x4019666660000000
+// FAST:       mul {{.*}}, 416154
 // FAST-NOT:   call {{.*}}@powf
 // FAST:       ret float
 // OFF-LABEL:  @spec(
 // OFF:        call float @powf(
-// REMARK:     fast-specular.c:[[@LINE+4]]:10: remark: replaced 'powf' (lowering inline-fmul
+// REMARK:     fast-specular.c:[[@LINE+4]]:10: remark: replaced 'powf' (lowering inline-integer
 // O0:         fast-specular.c:[[@LINE+3]]:10: remark: left 'powf' alone: the function is optnone
 // DEFAULT:    fast-specular.c:[[@LINE+2]]:10: remark: left 'powf' alone: the replacement would cost {{[0-9]+}} against the call's 38 on x86-64 (AMD and Intel) (reciprocal throughput); it must be predicted at least 1.25x faster (min-gain)
 float spec(float d) {
@@ -31,7 +33,7 @@ float spec(float d) {
 // FAST:       fcmp ole float %{{.*}}, 1.000000e+00
 // FAST:       and i32 %{{.*}}, 8388607
 // FAST:       call float @powf(float noundef %{{.*}}, float noundef 0x4019666660000000){{.*}}!fastpow.cold
-// REMARK:     fast-specular.c:[[@LINE+2]]:10: remark: replaced 'powf' (lowering guarded-inline-fmul, exponent 6.35, max abs error 0.0197; guarded by x >= 0, x <= 1; the original call otherwise
+// REMARK:     fast-specular.c:[[@LINE+2]]:10: remark: replaced 'powf' (lowering guarded-inline-integer, exponent 6.35 = 0x06599a in 8.16, max abs error 0.0197; guarded by x >= 0, x <= 1; the original call otherwise
 float raw(float d) {
   return powf(d, 6.35f);
 }
@@ -48,7 +50,7 @@ float through_helper_datapath(float d) { return powf(clamp01(d), 10.5f); }
 
 // FAST-LABEL: @through_helper_datapath(
 // FAST-NOT:   call {{.*}}@powf
-// FAST:       and i32 %{{.*}}, 8388607
+// FAST:       and i32 %{{.*}}, 2097151
 // FAST-NOT:   call {{.*}}@powf
 
 // -fno-builtin-powf and a local definition are left alone (see leave-alone.ll).
