@@ -4,8 +4,12 @@
 # it (cost.ll and the benchmark show where it chooses to).
 set(dir ${CMAKE_CURRENT_SOURCE_DIR})
 set(out ${CMAKE_CURRENT_BINARY_DIR})
+# The fmul build names its rung: left to the planner, straight-line calls
+# with a constant exponent below 256 take the paper's datapath where it is
+# the cheaper scalar form, which the paper build checks.
 fastpow_compile_kernel(OUTPUT ${out}/kernels_fast.o SOURCE ${dir}/kernels.c
-  PREFIX fast FLAGS -O2 -mllvm -fast-specular -mllvm -fast-specular-cost-model=false -mllvm -fast-specular-double)
+  PREFIX fast FLAGS -O2 -mllvm -fast-specular -mllvm -fast-specular-cost-model=false -mllvm -fast-specular-double
+  -mllvm -fast-specular-variant=fmul)
 # The named rungs are built with an error budget, so that exponents below 1
 # are in scope too (the default build leaves them alone).
 set(budget -mllvm -fast-specular-max-abs-error=0.02)
@@ -34,7 +38,8 @@ endforeach()
 fastpow_compile_kernel(OUTPUT ${out}/kernels_libm.o SOURCE ${dir}/kernels.c
   PREFIX libm FLAGS -O2)
 fastpow_compile_kernel(OUTPUT ${out}/kernels_std_fast.o SOURCE ${dir}/kernels_std.cpp
-  PREFIX fast FLAGS -O2 -mllvm -fast-specular -mllvm -fast-specular-cost-model=false)
+  PREFIX fast FLAGS -O2 -mllvm -fast-specular -mllvm -fast-specular-cost-model=false
+  -mllvm -fast-specular-variant=fmul)
 fastpow_compile_kernel(OUTPUT ${out}/kernels_std_paper.o SOURCE ${dir}/kernels_std.cpp
   PREFIX paper FLAGS -O2 -mllvm -fast-specular -mllvm -fast-specular-cost-model=false -mllvm -fast-specular-variant=paper ${budget})
 fastpow_compile_kernel(OUTPUT ${out}/kernels_std_libm.o SOURCE ${dir}/kernels_std.cpp
