@@ -14,6 +14,7 @@
 #include "llvm/IR/Module.h"
 #include "llvm/Transforms/InstCombine/InstCombine.h"
 #include "llvm/Transforms/Scalar/EarlyCSE.h"
+#include "llvm/Transforms/Scalar/LoopUnrollPass.h"
 #include "llvm/Transforms/Scalar/SimplifyCFG.h"
 
 using namespace llvm;
@@ -71,7 +72,8 @@ void markEmitted(Instruction &I) {
 
 PreservedAnalyses FastpowFinalizePass::run(Module &M, ModuleAnalysisManager &MAM) {
   // Choices first: a call put back takes its guard's cold call with it.
-  bool Changed = resolveLoopChoices(M);
+  SmallPtrSet<Function *, 8> PutBack;
+  bool Changed = resolveLoopChoices(M, PutBack);
   SmallVector<Function *, 8> Variants;
   Changed |= defineSharedVariants(M, Variants);
   Changed |= expandColdCalls(M);
@@ -93,6 +95,20 @@ PreservedAnalyses FastpowFinalizePass::run(Module &M, ModuleAnalysisManager &MAM
   for (Function *V : Variants) {
     FAM.invalidate(*V, PreservedAnalyses::none());
     Tidy.run(*V, FAM);
+  }
+  // A loop whose call went back is what the pipeline's unroller saw with
+  // the sequence in it, too big to unroll; with the call it would have been
+  // (a plain build's runtime unrolling): that is done here.
+  if (UnrollLevel >= 2) {
+    FunctionPassManager Unroll;
+    Unroll.addPass(LoopUnrollPass(LoopUnrollOptions(int(UnrollLevel), /*OnlyWhenForced=*/false,
+                                                    /*ForgetSCEV=*/false)));
+    Unroll.addPass(InstCombinePass());
+    Unroll.addPass(SimplifyCFGPass());
+    for (Function *F : PutBack) {
+      FAM.invalidate(*F, PreservedAnalyses::none());
+      Unroll.run(*F, FAM);
+    }
   }
   return Changed ? PreservedAnalyses::none() : PreservedAnalyses::all();
 }

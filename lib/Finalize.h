@@ -27,9 +27,16 @@ void markEmitted(llvm::Instruction &I);
 
 class FastpowFinalizePass : public llvm::PassInfoMixin<FastpowFinalizePass> {
 public:
+  /// \p UnrollLevel: the pipeline's speed-up level (2 or 3; 0 in opt's
+  /// own pipelines): a loop whose call was put back is unrolled as the
+  /// pipeline would have unrolled it with the call (LoopChoice.h).
+  explicit FastpowFinalizePass(unsigned UnrollLevel = 0) : UnrollLevel(UnrollLevel) {}
   llvm::PreservedAnalyses run(llvm::Module &M, llvm::ModuleAnalysisManager &MAM);
   // Wrappers and variant declarations must never reach code generation.
   static bool isRequired() { return true; }
+
+private:
+  unsigned UnrollLevel;
 };
 
 } // namespace fastpow

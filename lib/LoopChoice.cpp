@@ -201,7 +201,7 @@ Value *wrapLoopChoice(IRBuilderBase &B, CallInst &Call, Value *Fast, StringRef W
   return Choice;
 }
 
-bool resolveLoopChoices(Module &M) {
+bool resolveLoopChoices(Module &M, SmallPtrSetImpl<Function *> &PutBack) {
   SmallVector<Function *, 8> Wrappers;
   SmallPtrSet<Function *, 8> Widened; // Wrappers the vectorizer widened.
   SmallVector<Function *, 16> Variants;
@@ -231,8 +231,10 @@ bool resolveLoopChoices(Module &M) {
     }
     if (!Choices.empty())
       reportPutBack(*Choices.front(), *W, Choices.size());
-    for (CallInst *C : Choices)
+    for (CallInst *C : Choices) {
+      PutBack.insert(C->getFunction());
       putCallBack(*C, *W);
+    }
   }
   for (Function *F : Variants)
     if (F->use_empty())

@@ -17,10 +17,12 @@
 #ifndef FASTPOW_LOOPCHOICE_H
 #define FASTPOW_LOOPCHOICE_H
 
+#include "llvm/ADT/SmallPtrSet.h"
 #include "llvm/ADT/StringRef.h"
 
 namespace llvm {
 class CallInst;
+class Function;
 class IRBuilderBase;
 class Module;
 class Value;
@@ -34,9 +36,9 @@ namespace fastpow {
 llvm::Value *wrapLoopChoice(llvm::IRBuilderBase &B, llvm::CallInst &Call, llvm::Value *Fast,
                             llvm::StringRef Why);
 
-/// After the vectorizer: resolves every choice as above. True if anything
-/// changed.
-bool resolveLoopChoices(llvm::Module &M);
+/// After the vectorizer: resolves every choice as above, adding to \p PutBack
+/// the functions where a call went back. True if anything changed.
+bool resolveLoopChoices(llvm::Module &M, llvm::SmallPtrSetImpl<llvm::Function *> &PutBack);
 
 } // namespace fastpow
 

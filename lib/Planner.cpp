@@ -333,9 +333,12 @@ static Decision costed(const PowCall &P, Plan Pl, const TargetTransformInfo &TTI
         return Decision::leave("LaterRun", "it pays only if the loop vectorizes, which "
                                            "the optimizer's run of the pass decides");
       Pl.OnlyIfVectorized = Ctx.Defer;
-      // powi's scalar exponent has no lane-wise variant: it stays inline.
-      Pl.Shared = Pl.OnlyIfVectorized && !P.hasIntegerExponent() &&
-                  P.Call->getCalledFunction() != nullptr;
+      // powi's scalar exponent has no lane-wise variant: it stays inline, and
+      // so does the total form, whose many constants an out-of-line body
+      // reloads each call (on SSE2 it then lost to the call: 0.71x against
+      // 1.0x inline).
+      Pl.Shared = Pl.OnlyIfVectorized && Pl.How == Strategy::Datapath &&
+                  !P.hasIntegerExponent() && P.Call->getCalledFunction() != nullptr;
       return Decision::take(Pl);
     }
     return Decision::leave("NotCheaper", "the replacement would cost " + costText(Pl.FastCost) +

@@ -253,10 +253,9 @@ static void registerCallbacks(PassBuilder &PB) {
         MPM.addPass(FastpowEmitRemarksPass(Remarks));
         MPM.addPass(FastpowWidenColdPass());
       });
-  compat::registerOptimizerLast(PB,
-                                [](ModulePassManager &MPM, OptimizationLevel) {
-                                  MPM.addPass(FastpowFinalizePass());
-                                });
+  compat::registerOptimizerLast(PB, [](ModulePassManager &MPM, OptimizationLevel Level) {
+    MPM.addPass(FastpowFinalizePass(Level.getSpeedupLevel()));
+  });
 }
 
 extern "C" LLVM_ATTRIBUTE_WEAK PassPluginLibraryInfo llvmGetPassPluginInfo() {
