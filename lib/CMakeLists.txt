@@ -15,6 +15,7 @@ add_library(Fastpow MODULE
   Plugin.cpp
   PowCall.cpp
   SharedSequences.cpp
+  VectorVariants.cpp
 )
 target_include_directories(Fastpow SYSTEM PRIVATE ${LLVM_INCLUDE_DIRS})
 separate_arguments(FASTPOW_LLVM_DEFINITIONS NATIVE_COMMAND ${LLVM_DEFINITIONS})

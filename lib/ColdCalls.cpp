@@ -1,6 +1,7 @@
 //===- lib/ColdCalls.cpp - Guards' cold calls, kept vectorizable -----------===//
 
 #include "ColdCalls.h"
+#include "VectorVariants.h"
 
 #include "llvm/ADT/SmallVector.h"
 #include "llvm/IR/IRBuilder.h"
@@ -18,8 +19,6 @@ namespace {
 constexpr const char *WidenKind = "fastpow.widen";
 constexpr const char *WrapperAttr = "fastpow-cold-wrapper";
 constexpr const char *VariantAttr = "fastpow-cold-variant"; // = wrapper name
-// Every fixed width the vectorizer may pick for a 32- or 64-bit element.
-constexpr unsigned VectorWidths[] = {2, 4, 8, 16, 32};
 
 /// The wrapper's body is one call: the original, with the wrapper's
 /// arguments. Returns a copy of it with \p Args, before \p Before.
@@ -55,34 +54,6 @@ Function *createWrapper(CallInst &Cold) {
   Inner->insertInto(Body, Body->end());
   ReturnInst::Create(M.getContext(), Inner, Body);
   return Wrapper;
-}
-
-/// Declares the masked variants of \p Wrapper and returns their VFABI
-/// mappings: _ZGV_LLVM_M<VF><v per argument>_<wrapper>(<variant>).
-std::string declareMaskedVariants(Function &Wrapper) {
-  Module &M = *Wrapper.getParent();
-  FunctionType *FT = Wrapper.getFunctionType();
-  std::string Mappings;
-  for (unsigned VF : VectorWidths) {
-    SmallVector<Type *, 3> Params;
-    for (Type *T : FT->params())
-      Params.push_back(FixedVectorType::get(T, VF));
-    Params.push_back(FixedVectorType::get(Type::getInt1Ty(M.getContext()), VF));
-    auto *VT = FunctionType::get(FixedVectorType::get(FT->getReturnType(), VF),
-                                 Params, false);
-    std::string Name = (Wrapper.getName() + ".M" + Twine(VF)).str();
-    Function *Variant = Function::Create(VT, GlobalValue::ExternalLinkage, Name, M);
-    Variant->addFnAttr(VariantAttr, Wrapper.getName());
-    Variant->setMemoryEffects(Wrapper.getMemoryEffects());
-    if (Wrapper.doesNotThrow())
-      Variant->setDoesNotThrow();
-    if (!Mappings.empty())
-      Mappings += ",";
-    Mappings += "_ZGV_LLVM_M" + std::to_string(VF) +
-                std::string(FT->getNumParams(), 'v') + "_" +
-                Wrapper.getName().str() + "(" + Variant->getName().str() + ")";
-  }
-  return Mappings;
 }
 
 /// Replaces a masked variant call by: if any lane is masked on, call the
@@ -144,14 +115,6 @@ void expandVariantCall(CallInst &VC, Function &Wrapper) {
   VC.eraseFromParent();
 }
 
-SmallVector<CallInst *, 8> callsTo(Function &F) {
-  SmallVector<CallInst *, 8> Calls;
-  for (User *U : F.users())
-    if (auto *CI = dyn_cast<CallInst>(U); CI && CI->getCalledFunction() == &F)
-      Calls.push_back(CI);
-  return Calls;
-}
-
 } // namespace
 
 void markWidenable(CallInst &Cold) {
@@ -170,7 +133,7 @@ PreservedAnalyses FastpowWidenColdPass::run(Module &M, ModuleAnalysisManager &) 
     if (Cold->getType()->isVectorTy() || !Cold->getCalledFunction())
       continue;
     Function *Wrapper = createWrapper(*Cold);
-    std::string Mappings = declareMaskedVariants(*Wrapper);
+    std::string Mappings = declareVectorVariants(*Wrapper, /*Masked=*/true, VariantAttr);
     SmallVector<Value *, 3> Args(Cold->args());
     CallInst *Call = CallInst::Create(Wrapper, Args, "", Cold->getIterator());
     Call->setDebugLoc(Cold->getDebugLoc());
@@ -210,12 +173,8 @@ bool expandColdCalls(Module &M) {
       Call->replaceAllUsesWith(Inlined);
       Call->eraseFromParent();
     }
-  for (Function *F : Variants)
-    if (F->use_empty())
-      F->eraseFromParent();
-  for (Function *F : Wrappers)
-    if (F->use_empty())
-      F->eraseFromParent();
+  eraseUnused(Variants);
+  eraseUnused(Wrappers);
   return !Wrappers.empty() || !Variants.empty();
 }
 

@@ -3,6 +3,7 @@
 #include "LoopChoice.h"
 #include "Lowering.h"
 #include "Remarks.h"
+#include "VectorVariants.h"
 
 #include "llvm/ADT/SmallPtrSet.h"
 #include "llvm/ADT/SmallVector.h"
@@ -20,7 +21,6 @@ namespace {
 
 constexpr const char *ChoiceAttr = "fastpow-choice";            // = the remark's reason
 constexpr const char *VariantAttr = "fastpow-choice-variant";   // = wrapper name
-constexpr unsigned VectorWidths[] = {2, 4, 8, 16, 32};
 
 /// The wrapper: (fast, the call's arguments...) -> the original call.
 Function *createChoiceWrapper(CallInst &Call, Type *FastTy, StringRef Why) {
@@ -48,39 +48,6 @@ Function *createChoiceWrapper(CallInst &Call, Type *FastTy, StringRef Why) {
   Inner->insertInto(Body, Body->end());
   ReturnInst::Create(M.getContext(), Inner, Body);
   return W;
-}
-
-/// Declares the wrapper's unmasked vector variants; returns their VFABI
-/// mappings (_ZGV_LLVM_N<VF><v per argument>_<wrapper>(<variant>)).
-std::string declareVariants(Function &W) {
-  Module &M = *W.getParent();
-  FunctionType *FT = W.getFunctionType();
-  std::string Mappings;
-  for (unsigned VF : VectorWidths) {
-    SmallVector<Type *, 4> Params;
-    for (Type *T : FT->params())
-      Params.push_back(FixedVectorType::get(T, VF));
-    auto *VT = FunctionType::get(FixedVectorType::get(FT->getReturnType(), VF), Params, false);
-    Function *V = Function::Create(VT, GlobalValue::ExternalLinkage,
-                                   W.getName() + ".N" + Twine(VF), M);
-    V->addFnAttr(VariantAttr, W.getName());
-    V->setDoesNotAccessMemory();
-    V->setDoesNotThrow();
-    V->setWillReturn();
-    if (!Mappings.empty())
-      Mappings += ",";
-    Mappings += "_ZGV_LLVM_N" + std::to_string(VF) + std::string(FT->getNumParams(), 'v') +
-                "_" + W.getName().str() + "(" + V->getName().str() + ")";
-  }
-  return Mappings;
-}
-
-SmallVector<CallInst *, 8> callsTo(Function &F) {
-  SmallVector<CallInst *, 8> Calls;
-  for (User *U : F.users())
-    if (auto *CI = dyn_cast<CallInst>(U); CI && CI->getCalledFunction() == &F)
-      Calls.push_back(CI);
-  return Calls;
 }
 
 /// The guard that chose between the sequence and the cold call, when
@@ -192,7 +159,7 @@ void reportPutBack(CallInst &Choice, Function &W, unsigned Copies) {
 
 Value *wrapLoopChoice(IRBuilderBase &B, CallInst &Call, Value *Fast, StringRef Why) {
   Function *W = createChoiceWrapper(Call, Fast->getType(), Why);
-  std::string Mappings = declareVariants(*W);
+  std::string Mappings = declareVectorVariants(*W, /*Masked=*/false, VariantAttr);
   SmallVector<Value *, 4> Args{Fast};
   for (Value *A : Call.args())
     Args.push_back(A);
@@ -236,12 +203,8 @@ bool resolveLoopChoices(Module &M, SmallPtrSetImpl<Function *> &PutBack) {
       putCallBack(*C, *W);
     }
   }
-  for (Function *F : Variants)
-    if (F->use_empty())
-      F->eraseFromParent();
-  for (Function *F : Wrappers)
-    if (F->use_empty())
-      F->eraseFromParent();
+  eraseUnused(Variants);
+  eraseUnused(Wrappers);
   return !Wrappers.empty() || !Variants.empty();
 }
 

@@ -2,6 +2,7 @@
 
 #include "SharedSequences.h"
 #include "Lowering.h"
+#include "VectorVariants.h"
 
 #include "llvm/ADT/SmallString.h"
 #include "llvm/ADT/SmallVector.h"
@@ -27,7 +28,6 @@ constexpr const char *PlanAttr = "fastpow-plan";       // On the scalar helper.
 constexpr const char *KeyAttr = "fastpow-shared";      // The helper's key.
 constexpr const char *MappingAttr = "fastpow-variants"; // Its VFABI mappings.
 constexpr const char *VariantAttr = "fastpow-shared-variant"; // = helper name
-constexpr unsigned VectorWidths[] = {2, 4, 8, 16, 32};
 
 char bit(bool B) { return B ? '1' : '0'; }
 
@@ -70,20 +70,7 @@ Function *createHelper(const PowCall &P, const Plan &Pl, StringRef Key, StringRe
   lowerPow(*Inner, Here, /*InLoop=*/false);
 
   // Its vector variants, declared; finalize defines those the vectorizer used.
-  std::string Mappings;
-  for (unsigned VF : VectorWidths) {
-    Type *VTy = FixedVectorType::get(Ty, VF);
-    auto *VFT = FunctionType::get(VTy, {VTy, FixedVectorType::get(P.exponent()->getType(), VF)},
-                                  false);
-    Function *V = Function::Create(VFT, GlobalValue::ExternalLinkage, Name + ".N" + Twine(VF), M);
-    V->addFnAttr(VariantAttr, Name);
-    V->setDoesNotAccessMemory();
-    V->setDoesNotThrow();
-    V->setWillReturn();
-    if (!Mappings.empty())
-      Mappings += ",";
-    Mappings += ("_ZGV_LLVM_N" + Twine(VF) + "vv_" + Name + "(" + V->getName() + ")").str();
-  }
+  std::string Mappings = declareVectorVariants(*H, /*Masked=*/false, VariantAttr);
   H->addFnAttr(MappingAttr, Mappings);
   return H;
 }
