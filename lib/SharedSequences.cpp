@@ -16,6 +16,7 @@
 #include "llvm/Support/raw_ostream.h"
 #include "llvm/Support/xxhash.h"
 #include "llvm/Transforms/Utils/BasicBlockUtils.h"
+#include "llvm/Transforms/Utils/ModuleUtils.h"
 
 #include <initializer_list>
 
@@ -72,6 +73,9 @@ Function *createHelper(const PowCall &P, const Plan &Pl, StringRef Key, StringRe
   // Its vector variants, declared; finalize defines those the vectorizer used.
   std::string Mappings = declareVectorVariants(*H, /*Masked=*/false, VariantAttr);
   H->addFnAttr(MappingAttr, Mappings);
+  // Kept until finalize even where the vectorizer left no scalar call (a
+  // trip count the vector loop covers): its variants are written from it.
+  appendToCompilerUsed(M, {H});
   return H;
 }
 
@@ -256,7 +260,11 @@ bool defineSharedVariants(Module &M, SmallVectorImpl<Function *> &Defined) {
     if (F.hasFnAttribute(KeyAttr))
       Helpers.push_back(&F);
   }
-  bool Changed = !Variants.empty();
+  bool Changed = !Variants.empty() || !Helpers.empty();
+  removeFromUsedLists(M, [](Constant *C) {
+    auto *F = dyn_cast<Function>(C->stripPointerCasts());
+    return F && F->hasFnAttribute(KeyAttr);
+  });
   for (Function *V : Variants) {
     if (V->use_empty()) {
       V->eraseFromParent();

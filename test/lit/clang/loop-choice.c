@@ -8,7 +8,7 @@
 // RUN: %clang-fastpow -O2 -fno-vectorize -fno-slp-vectorize -mllvm -fast-specular -Rpass-missed=fastpow -S -emit-llvm -o %t.novec.ll %s 2>%t.novec.remarks
 // RUN: FileCheck %s --check-prefix=NOVEC < %t.novec.ll
 // RUN: FileCheck %s --check-prefix=NOVEC-REMARK < %t.novec.remarks
-// RUN: %clang-fastpow -Os -mllvm -fast-specular -S -emit-llvm -o - %s | FileCheck %s --check-prefix=NOVEC
+// RUN: %clang-fastpow -Os -mllvm -fast-specular -S -emit-llvm -o - %s | FileCheck %s --check-prefix=OS
 // Nothing of the choice reaches code generation.
 // RUN: %clang-fastpow -O2 -mllvm -fast-specular -S -o - %s | FileCheck %s --check-prefix=ASM
 // RUN: %clang-fastpow -O2 -fno-vectorize -mllvm -fast-specular -S -o - %s | FileCheck %s --check-prefix=ASM
@@ -20,9 +20,12 @@ static inline float clamp01(float x) { return fmaxf(fminf(x, 1.f), 0.f); }
 // VEC-LABEL: define {{.*}} @clamped(
 // VEC:       call <4 x float> @fastpow.seq.powf.{{[0-9A-F]+}}.N4(
 // VEC-NOT:   fastpow.choice
-// VEC-REMARK: loop-choice.c:[[@LINE+8]]:14: remark: replaced 'powf' (lowering inline-fmul, exponent 6.35{{.*}}; kept only where the loop vectorizes
+// VEC-REMARK: loop-choice.c:[[@LINE+11]]:14: remark: replaced 'powf' (lowering inline-fmul, exponent 6.35{{.*}}; kept only where the loop vectorizes
 // NOVEC-LABEL: define {{.*}} @clamped(
 // NOVEC:     call float @powf(
+// At -Os the vectorizer leaves a loop that would need a scalar remainder.
+// OS-LABEL:  define {{.*}} @clamped(
+// OS:        call float @powf(
 // NOVEC-NOT: fastpow
 // NOVEC-REMARK: loop-choice.c:[[@LINE+4]]:14: remark: left 'powf' alone: the loop did not vectorize, and the scalar sequence would cost {{[0-9]+}} against the call's 38 on x86-64 (AMD and Intel) (reciprocal throughput); it must be predicted at least 1.25x faster (min-gain)
 // ASM-NOT:   fastpow.choice
@@ -49,4 +52,22 @@ float reduction(const float *restrict in, int n) {
   for (int i = 0; i < n; ++i)
     acc += powf(clamp01(in[i]), 6.35f);
   return acc;
+}
+
+// A trip count the vector loop covers leaves no scalar call of the shared
+// sequence: its variant is still written, and nothing of the bookkeeping is
+// left (the helper is kept in llvm.compiler.used until then).
+// At -Os one that needs none is vectorized, and keeps the sequence.
+// OS-LABEL:  define {{.*}} @no_remainder(
+// OS:        call <4 x float> @fastpow.seq.powf.{{[0-9A-F]+}}.N4(
+// NOVEC-LABEL: define {{.*}} @no_remainder(
+// NOVEC:     call float @powf(
+// VEC-LABEL: define {{.*}} @no_remainder(
+// VEC:       call <4 x float> @fastpow.seq.powf.{{[0-9A-F]+}}.N4(
+// VEC-NOT:   llvm.compiler.used
+// VEC:       define internal <4 x float> @fastpow.seq.powf.{{[0-9A-F]+}}.N4(
+// VEC-NOT:   llvm.compiler.used
+void no_remainder(float *restrict out, const float *restrict in) {
+  for (int i = 0; i < 1024; ++i)
+    out[i] = powf(clamp01(in[i]), 47.3f);
 }
