@@ -97,8 +97,9 @@ inline void registerEarlySimplification(llvm::PassBuilder &PB, ModuleCallback Ca
   PB.registerPipelineEarlySimplificationEPCallback(ignoringPhase(Callback));
 }
 
-/// The optimizer's start, told whether this is a full-LTO pre-link compile
-/// (the vectorizer runs at the link); LLVM 19 does not say (false).
+/// The optimizer's start, told whether this is an LTO pre-link compile
+/// (the link's pipeline decides about vectorizing); LLVM 19 does not say
+/// (false).
 using PhaseCallback = std::function<void(llvm::ModulePassManager &, llvm::OptimizationLevel,
                                          bool LTOPreLink)>;
 inline void registerOptimizerEarly(llvm::PassBuilder &PB, PhaseCallback Callback) {
@@ -106,7 +107,9 @@ inline void registerOptimizerEarly(llvm::PassBuilder &PB, PhaseCallback Callback
   PB.registerOptimizerEarlyEPCallback([Callback](llvm::ModulePassManager &MPM,
                                                  llvm::OptimizationLevel Level,
                                                  llvm::ThinOrFullLTOPhase Phase) {
-    Callback(MPM, Level, Phase == llvm::ThinOrFullLTOPhase::FullLTOPreLink);
+    Callback(MPM, Level,
+             Phase == llvm::ThinOrFullLTOPhase::FullLTOPreLink ||
+                 Phase == llvm::ThinOrFullLTOPhase::ThinLTOPreLink);
   });
 #else
   PB.registerOptimizerEarlyEPCallback(

@@ -79,13 +79,6 @@ PreservedAnalyses FastpowFinalizePass::run(Module &M, ModuleAnalysisManager &MAM
   Changed |= expandColdCalls(M);
   Changed |= releaseGPULibraryPows(M);
   auto &FAM = MAM.getResult<FunctionAnalysisManagerModuleProxy>(M).getManager();
-  for (Function &F : M) {
-    if (F.isDeclaration())
-      continue;
-    if (Changed)
-      FAM.invalidate(F, PreservedAnalyses::none());
-    Changed |= keepLoopsBranchFree(F, FAM.getResult<LoopAnalysis>(F));
-  }
   // The variants were written after the optimizer: what it would have done
   // to the sequence (and does to it inline) is done here.
   FunctionPassManager Tidy;
@@ -98,17 +91,26 @@ PreservedAnalyses FastpowFinalizePass::run(Module &M, ModuleAnalysisManager &MAM
   }
   // A loop whose call went back is what the pipeline's unroller saw with
   // the sequence in it, too big to unroll; with the call it would have been
-  // (a plain build's runtime unrolling): that is done here.
-  if (UnrollLevel >= 2) {
+  // (a plain build's runtime unrolling): that is done here, in module order.
+  if (UnrollLevel >= 2 && !PutBack.empty()) {
     FunctionPassManager Unroll;
     Unroll.addPass(LoopUnrollPass(LoopUnrollOptions(int(UnrollLevel), /*OnlyWhenForced=*/false,
                                                     /*ForgetSCEV=*/false)));
     Unroll.addPass(InstCombinePass());
     Unroll.addPass(SimplifyCFGPass());
-    for (Function *F : PutBack) {
-      FAM.invalidate(*F, PreservedAnalyses::none());
-      Unroll.run(*F, FAM);
-    }
+    for (Function &F : M)
+      if (PutBack.contains(&F)) {
+        FAM.invalidate(F, PreservedAnalyses::none());
+        Unroll.run(F, FAM);
+      }
+  }
+  // Last, as InstCombine would fold the selects back into min/max.
+  for (Function &F : M) {
+    if (F.isDeclaration())
+      continue;
+    if (Changed)
+      FAM.invalidate(F, PreservedAnalyses::none());
+    Changed |= keepLoopsBranchFree(F, FAM.getResult<LoopAnalysis>(F));
   }
   return Changed ? PreservedAnalyses::none() : PreservedAnalyses::all();
 }

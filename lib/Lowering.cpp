@@ -393,6 +393,7 @@ void lowerPow(const PowCall &P, const Plan &Pl, bool InLoop) {
   Phi->takeName(CI);
   if (Pl.OnlyIfVectorized) {
     B.SetInsertPoint(Tail, Tail->getFirstInsertionPt());
+    B.SetCurrentDebugLocation(CI->getDebugLoc()); // The call's, not the next one's.
     Value *Choice = wrapLoopChoice(B, *CI, Phi, putBackReason(Pl));
     Phi->replaceUsesWithIf(Choice, [&](Use &U) { return U.getUser() != Choice; });
   }

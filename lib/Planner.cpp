@@ -341,9 +341,10 @@ static Decision costed(const PowCall &P, Plan Pl, const TargetTransformInfo &TTI
                   !P.hasIntegerExponent() && P.Call->getCalledFunction() != nullptr;
       return Decision::take(Pl);
     }
+    std::string PerLaneText =
+        VF > 1 ? " (" + costText(PerLane) + " per lane of " + std::to_string(VF) + ")" : "";
     return Decision::leave("NotCheaper", "the replacement would cost " + costText(Pl.FastCost) +
-                                             " (" + costText(PerLane) + " per lane of " +
-                                             std::to_string(VF) + ") against the call's " +
+                                             PerLaneText + " against the call's " +
                                              costText(Pl.CallCost) + " on " + Row.Family +
                                              " (reciprocal throughput)" + Margin);
   }

@@ -196,8 +196,8 @@ static FastpowOptions pipelineOptions(bool Late, bool LTOPreLink = false) {
     Opts.MinGain = CL.MinGain.getValue();
   // After the vectorizer fastpow-finalize puts back the calls whose loops
   // stayed scalar (LoopChoice.h); the early run leaves them to the late one,
-  // and before a full-LTO link (no vectorizer until then) the sequence is
-  // emitted inline, as the link's vectorizer needs it.
+  // and before an LTO link (whose pipeline has the last word on vectorizing)
+  // the sequence is emitted inline, as before.
   Opts.DeferLoopChoice = Late && !LTOPreLink;
   Opts.LeaveLoopChoices = !Late;
   Opts.MaxChainMultiplies = CL.MaxChain;

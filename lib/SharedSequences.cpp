@@ -32,6 +32,20 @@ constexpr const char *VariantAttr = "fastpow-shared-variant"; // = helper name
 
 char bit(bool B) { return B ? '1' : '0'; }
 
+/// What code generation reads of a function, and the key must tell apart.
+constexpr const char *CodeGenAttrs[] = {
+    "target-cpu",         "target-features",   "tune-cpu",
+    "min-legal-vector-width", "prefer-vector-width", "denormal-fp-math",
+    "denormal-fp-math-f32",   "frame-pointer"};
+
+void copyCodeGenAttributes(const Function &From, Function &To) {
+  for (const char *Kind : CodeGenAttrs)
+    if (From.hasFnAttribute(Kind))
+      To.addFnAttr(From.getFnAttribute(Kind));
+  if (From.hasUWTable())
+    To.setUWTableKind(From.getUWTableKind());
+}
+
 /// The scalar helper's cold call (the original callee, on its arguments).
 CallInst *coldCallOf(Function &H) {
   for (BasicBlock &BB : H)
@@ -48,6 +62,11 @@ Function *createHelper(const PowCall &P, const Plan &Pl, StringRef Key, StringRe
   Type *Ty = P.Call->getType();
   auto *FT = FunctionType::get(Ty, {P.base()->getType(), P.exponent()->getType()}, false);
   Function *H = Function::Create(FT, GlobalValue::InternalLinkage, Name, M);
+  // Compiled for the caller's target, so that its variants take vector
+  // arguments in the registers the caller passes them in (a
+  // target("avx2") caller's ymm), and as the caller is (unwind tables,
+  // frame pointer, denormals).
+  copyCodeGenAttributes(*P.Call->getFunction(), *H);
   // The vectorizer widens only calls that touch no memory; the library's
   // pow on the cold path writes only errno (as for ColdCalls' wrapper).
   H->setDoesNotAccessMemory();
@@ -72,6 +91,9 @@ Function *createHelper(const PowCall &P, const Plan &Pl, StringRef Key, StringRe
 
   // Its vector variants, declared; finalize defines those the vectorizer used.
   std::string Mappings = declareVectorVariants(*H, /*Masked=*/false, VariantAttr);
+  for (unsigned VF : {2, 4, 8, 16, 32})
+    if (Function *V = M.getFunction((Name + ".N" + Twine(VF)).str()))
+      copyCodeGenAttributes(*H, *V);
   H->addFnAttr(MappingAttr, Mappings);
   // Kept until finalize even where the vectorizer left no scalar call (a
   // trip count the vector loop covers): its variants are written from it.
@@ -105,8 +127,10 @@ Value *emitFailingLanes(IRBuilderBase &B, CallInst &Cold, Value *X, Value *S, Va
   PHINode *Acc = B.CreatePHI(Fast->getType(), 2);
   Value *Idx = B.CreateBinaryIntrinsic(Intrinsic::cttz, Left, B.getTrue());
   auto *Lane = cast<CallInst>(Cold.clone());
-  Lane->setArgOperand(0, B.CreateExtractElement(X, Idx));
-  Lane->setArgOperand(1, B.CreateExtractElement(S, Idx));
+  // The vectorizer may pass lanes it never executes (poison, say, from a
+  // masked load); the library call's arguments are noundef: frozen.
+  Lane->setArgOperand(0, B.CreateFreeze(B.CreateExtractElement(X, Idx)));
+  Lane->setArgOperand(1, B.CreateFreeze(B.CreateExtractElement(S, Idx)));
   B.Insert(Lane);
   Value *AccNext = B.CreateInsertElement(Acc, Lane, Idx);
   Value *LeftNext = B.CreateAnd(Left, B.CreateSub(Left, ConstantInt::get(MaskTy, 1)));
@@ -232,6 +256,9 @@ Value *emitSharedSequence(IRBuilderBase &B, const PowCall &P, const Plan &Pl) {
   cast<FPMathOperator>(P.Call)->getFastMathFlags().print(OS);
   OS << ";type=";
   P.Call->getType()->print(OS);
+  const Function &Caller = *P.Call->getFunction();
+  for (const char *Kind : CodeGenAttrs)
+    OS << ";" << Kind << "=" << Caller.getFnAttribute(Kind).getValueAsString();
   OS.flush();
   // One helper per key; a collision of the hashed names gets a suffix.
   std::string Base = ("fastpow.seq." + P.Call->getCalledFunction()->getName() + "." +
