@@ -318,9 +318,13 @@ static Decision costed(const PowCall &P, Plan Pl, const TargetTransformInfo &TTI
                            "replacement is " + std::to_string(Pl.Instructions) +
                                " instructions against one call");
   bool ScalarPays = Pl.FastCost * Ctx.MinGain <= Pl.CallCost && !F.hasOptSize();
-  std::string Costs = costText(Pl.FastCost) + " against the call's " + costText(Pl.CallCost) +
-                      " on " + Row.Family + " (reciprocal throughput";
   std::string Margin = formatv("; it must be predicted at least {0}x faster (min-gain)", number(Ctx.MinGain));
+  auto NotCheaper = [&](const std::string &PerLane) {
+    return Decision::leave("NotCheaper", "the replacement would cost " + costText(Pl.FastCost) +
+                                             PerLane + " against the call's " +
+                                             costText(Pl.CallCost) + " on " + Row.Family +
+                                             " (reciprocal throughput)" + Margin);
+  };
   if (Ctx.InLoop && Lanes == 1 && !ScalarPays) {
     // In a loop the sequence is what lets the loop vectorize: per lane of
     // the vector register it costs a fraction.
@@ -341,24 +345,18 @@ static Decision costed(const PowCall &P, Plan Pl, const TargetTransformInfo &TTI
                   !P.hasIntegerExponent() && P.Call->getCalledFunction() != nullptr;
       return Decision::take(Pl);
     }
-    std::string PerLaneText =
-        VF > 1 ? " (" + costText(PerLane) + " per lane of " + std::to_string(VF) + ")" : "";
-    return Decision::leave("NotCheaper", "the replacement would cost " + costText(Pl.FastCost) +
-                                             PerLaneText + " against the call's " +
-                                             costText(Pl.CallCost) + " on " + Row.Family +
-                                             " (reciprocal throughput)" + Margin);
+    return NotCheaper(VF > 1 ? " (" + costText(PerLane) + " per lane of " + std::to_string(VF) + ")"
+                             : "");
   }
   if (Ctx.InLoop)
-    return ScalarPays ? Decision::take(Pl)
-                      : Decision::leave("NotCheaper", "the replacement would cost " + Costs + ")" +
-                                                          Margin);
+    return ScalarPays ? Decision::take(Pl) : NotCheaper("");
   if (F.hasOptSize())
     return Decision::leave("OptimizingForSize",
                            "the function is optimized for size (optsize), and outside a "
                            "loop the replacement is " + std::to_string(Pl.Instructions) +
                                " instructions against one call");
   if (!ScalarPays)
-    return Decision::leave("NotCheaper", "the replacement would cost " + Costs + ")" + Margin);
+    return NotCheaper("");
   // Outside loops the result is waited for: the dependent chain counts too
   // (the polynomial rungs' is long; a library call's is about 64 cycles).
   Pl.LatencyCosted = true;

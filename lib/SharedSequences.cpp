@@ -32,20 +32,6 @@ constexpr const char *VariantAttr = "fastpow-shared-variant"; // = helper name
 
 char bit(bool B) { return B ? '1' : '0'; }
 
-/// What code generation reads of a function, and the key must tell apart.
-constexpr const char *CodeGenAttrs[] = {
-    "target-cpu",         "target-features",   "tune-cpu",
-    "min-legal-vector-width", "prefer-vector-width", "denormal-fp-math",
-    "denormal-fp-math-f32",   "frame-pointer"};
-
-void copyCodeGenAttributes(const Function &From, Function &To) {
-  for (const char *Kind : CodeGenAttrs)
-    if (From.hasFnAttribute(Kind))
-      To.addFnAttr(From.getFnAttribute(Kind));
-  if (From.hasUWTable())
-    To.setUWTableKind(From.getUWTableKind());
-}
-
 /// The scalar helper's cold call (the original callee, on its arguments).
 CallInst *coldCallOf(Function &H) {
   for (BasicBlock &BB : H)
@@ -91,9 +77,6 @@ Function *createHelper(const PowCall &P, const Plan &Pl, StringRef Key, StringRe
 
   // Its vector variants, declared; finalize defines those the vectorizer used.
   std::string Mappings = declareVectorVariants(*H, /*Masked=*/false, VariantAttr);
-  for (unsigned VF : {2, 4, 8, 16, 32})
-    if (Function *V = M.getFunction((Name + ".N" + Twine(VF)).str()))
-      copyCodeGenAttributes(*H, *V);
   H->addFnAttr(MappingAttr, Mappings);
   // Kept until finalize even where the vectorizer left no scalar call (a
   // trip count the vector loop covers): its variants are written from it.
@@ -108,7 +91,6 @@ Value *emitFailingLanes(IRBuilderBase &B, CallInst &Cold, Value *X, Value *S, Va
                         Value *Fast) {
   LLVMContext &Ctx = B.getContext();
   unsigned VF = cast<FixedVectorType>(Fail->getType())->getNumElements();
-  Function *F = B.GetInsertBlock()->getParent();
   Value *Any = B.CreateOrReduce(Fail);
   Instruction *ThenTerm =
       SplitBlockAndInsertIfThen(Any, &*B.GetInsertPoint(), false,

@@ -13,6 +13,19 @@ using namespace llvm;
 
 namespace fastpow {
 
+const char *const CodeGenAttrs[8] = {
+    "target-cpu",         "target-features",        "tune-cpu",
+    "min-legal-vector-width", "prefer-vector-width", "denormal-fp-math",
+    "denormal-fp-math-f32",   "frame-pointer"};
+
+void copyCodeGenAttributes(const Function &From, Function &To) {
+  for (const char *Kind : CodeGenAttrs)
+    if (From.hasFnAttribute(Kind))
+      To.addFnAttr(From.getFnAttribute(Kind));
+  if (From.hasUWTable())
+    To.setUWTableKind(From.getUWTableKind());
+}
+
 // Every fixed width the vectorizer may pick for a 32- or 64-bit element.
 static constexpr unsigned VectorWidths[] = {2, 4, 8, 16, 32};
 
@@ -30,6 +43,7 @@ std::string declareVectorVariants(Function &Scalar, bool Masked, StringRef Tag) 
     std::string Name = (Scalar.getName() + (Masked ? ".M" : ".N") + Twine(VF)).str();
     Function *V = Function::Create(VT, GlobalValue::ExternalLinkage, Name, M);
     V->addFnAttr(Tag, Scalar.getName());
+    copyCodeGenAttributes(Scalar, *V);
     V->setMemoryEffects(Scalar.getMemoryEffects());
     if (Scalar.doesNotThrow())
       V->setDoesNotThrow();

@@ -25,10 +25,17 @@ class Function;
 
 namespace fastpow {
 
+/// What code generation reads of a function (its target, unwind tables,
+/// frame pointer, denormals): a function fastpow writes for a caller takes
+/// the caller's, and a shared one is keyed by them.
+extern const char *const CodeGenAttrs[8];
+void copyCodeGenAttributes(const llvm::Function &From, llvm::Function &To);
+
 /// Declares \p Scalar's variants for 2 to 32 lanes, named <Scalar>.M<VF>
 /// (\p Masked: a <VF x i1> mask after the arguments) or .N<VF>, with
-/// \p Scalar's memory and unwind attributes and the attribute \p Tag naming
-/// \p Scalar. Returns their VFABI mappings, for the calls' attribute.
+/// \p Scalar's memory, unwind and code generation attributes and the
+/// attribute \p Tag naming \p Scalar. Returns their VFABI mappings, for
+/// the calls' attribute.
 std::string declareVectorVariants(llvm::Function &Scalar, bool Masked, llvm::StringRef Tag);
 
 /// The direct calls of \p F.
