@@ -16,6 +16,7 @@ add_library(Fastpow MODULE
   PowCall.cpp
   SharedSequences.cpp
   VectorVariants.cpp
+  XFastpowInsn.cpp
 )
 target_include_directories(Fastpow SYSTEM PRIVATE ${LLVM_INCLUDE_DIRS})
 separate_arguments(FASTPOW_LLVM_DEFINITIONS NATIVE_COMMAND ${LLVM_DEFINITIONS})

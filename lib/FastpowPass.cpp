@@ -5,6 +5,7 @@
 //===----------------------------------------------------------------------===//
 
 #include "FastpowPass.h"
+#include "Compat.h"
 #include "FunctionOptIn.h"
 #include "Lowering.h"
 #include "Planner.h"
@@ -20,6 +21,7 @@
 #include "llvm/Analysis/OptimizationRemarkEmitter.h"
 #include "llvm/Analysis/TargetLibraryInfo.h"
 #include "llvm/Analysis/TargetTransformInfo.h"
+#include "llvm/IR/DiagnosticInfo.h"
 #include "llvm/IR/Dominators.h"
 #include "llvm/IR/InstIterator.h"
 #include "llvm/Support/Format.h"
@@ -57,7 +59,9 @@ std::string loweringName(const Plan &Pl) {
   }
   if (Pl.IsDouble)
     return Pl.guarded() ? "guarded-inline-integer-double" : "inline-integer-double";
-  StringRef Name = Pl.Wide                       ? "integer-wide"
+  bool Insn = Pl.Rung == RungId::Instruction;
+  StringRef Name = Insn                         ? (Pl.Wide ? "xfastpow-wide" : "xfastpow")
+                   : Pl.Wide                  ? "integer-wide"
                    : Pl.Rung == RungId::Paper ? "integer"
                                               : Pl.row().Name;
   return (Pl.guarded() ? "guarded-inline-" : "inline-") + Name.str() +
@@ -116,6 +120,8 @@ SmallVector<StringRef, 8> leftOut(const Plan &Pl) {
     Pieces.push_back("range guard");
   if (Pl.ExponentIsConstant && Pl.fixedPoint())
     Pieces.push_back("exponent conversion");
+  if (Pl.Rung == RungId::Instruction && !Pl.IsDouble)
+    return Pieces; // The unit handles every case itself.
   if (!F.BaseMayBeSubnormal)
     Pieces.push_back("subnormal renormalization");
   if (!F.BaseMayBeZero)
@@ -205,7 +211,29 @@ DiagnosticLocation userLocation(const Instruction *I) {
   return DiagnosticLocation(DebugLoc(L));
 }
 
+/// -fast-specular-isa=xfastpow names a RISC-V extension: on another target
+/// it is an error, said once per module (at its first definition).
+static void checkTarget(const Function &F, const FastpowOptions &Opts) {
+  if (!Opts.XFastpow || !Opts.CheckTarget)
+    return;
+  const Module &M = *F.getParent();
+  Triple T = compat::targetTriple(M);
+  if (T.isRISCV())
+    return;
+  for (const Function &First : M)
+    if (!First.isDeclaration()) {
+      if (&First != &F)
+        return;
+      break;
+    }
+  std::string Msg = "fastpow: -fast-specular-isa=xfastpow (fastpow<isa=xfastpow>) is a "
+                    "RISC-V extension, but this module's target is '" +
+                    T.str() + "'; build for riscv64 or riscv32, or drop the option";
+  F.getContext().diagnose(DiagnosticInfoGeneric(Twine(Msg)));
+}
+
 PreservedAnalyses FastpowPass::run(Function &F, FunctionAnalysisManager &FAM) {
+  checkTarget(F, Opts);
   if (!enabledFor(F, Opts))
     return PreservedAnalyses::all();
   SmallVector<PowCall, 8> Calls;

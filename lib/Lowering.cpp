@@ -9,11 +9,13 @@
 #include "ColdCalls.h"
 #include "LoopChoice.h"
 #include "SharedSequences.h"
+#include "XFastpowInsn.h"
 #include "Compat.h"
 #include "IRBuilderOps.h"
 
 #include "fastpow/Chain.h"
 #include "fastpow/ScalarOps.h"
+#include "fastpow/XFastpow.h"
 
 #include "llvm/ADT/DenseMap.h"
 #include "llvm/ADT/ScopeExit.h"
@@ -125,7 +127,7 @@ Value *emitHardware(IRBuilderBase &B, const PowCall &P, const Plan &Pl) {
 }
 
 Value *emitDatapath(IRBuilderBase &B, const PowCall &P, const Plan &Pl) {
-  if (Pl.row().GPUOnly)
+  if (Pl.row().Needs == RungNeeds::GPU)
     return emitHardware(B, P, Pl);
   Value *X = P.base();
   Type *WordTy = withShapeOf(B.getInt32Ty(), X->getType());
@@ -142,7 +144,8 @@ Value *emitDatapath(IRBuilderBase &B, const PowCall &P, const Plan &Pl) {
                                    : runtimeFixed(B, O, P.exponent(), WordTy);
   if (!Pl.IsDouble) {
     Value *Bits = B.CreateBitCast(X, WordTy, "fastpow.x");
-    Value *R = fastpowBits(O, Bits, S, Pl.Facts, Pl.core());
+    Value *R = Pl.Rung == RungId::Instruction ? emitXFastpow(B, Bits, S, Pl.Wide)
+                                              : fastpowBits(O, Bits, S, Pl.Facts, Pl.core());
     return B.CreateBitCast(R, X->getType(), "fastpow");
   }
   auto [Hi, Lo] = splitDouble(B, X, WordTy, "fastpow.x");
@@ -256,14 +259,17 @@ static LoweringCost sumCosts(BasicBlock &BB, const TargetTransformInfo &TTI) {
   LoweringCost Cost;
   DenseMap<const Instruction *, double> Ready; // When each result is ready.
   for (Instruction &I : BB) {
-    Cost.Throughput += compat::costValue(
-        TTI.getInstructionCost(&I, TargetTransformInfo::TCK_RecipThroughput));
+    // TTI costs inline asm as a call; the unit issues one a cycle.
+    bool Unit = isXFastpow(I);
+    Cost.Throughput += Unit ? 1.0 : compat::costValue(TTI.getInstructionCost(
+                                        &I, TargetTransformInfo::TCK_RecipThroughput));
     double Start = 0;
     for (const Value *Op : I.operands())
       if (auto *OpI = dyn_cast<Instruction>(Op))
         Start = std::max(Start, Ready.lookup(OpI));
-    double Done =
-        Start + compat::costValue(TTI.getInstructionCost(&I, TargetTransformInfo::TCK_Latency));
+    double Done = Start + (Unit ? double(xfastpow::LatencyCycles)
+                                : compat::costValue(TTI.getInstructionCost(
+                                      &I, TargetTransformInfo::TCK_Latency)));
     Ready[&I] = Done;
     Cost.Latency = std::max(Cost.Latency, Done);
     ++Cost.Instructions;
@@ -350,6 +356,8 @@ void lowerPow(const PowCall &P, const Plan &Pl, bool InLoop) {
       CI->getContext(), InstSimplifyFolder(CI->getDataLayout()),
       IRBuilderCallbackInserter([&](Instruction *I) { Emitted.push_back(I); }));
   B.SetInsertPoint(CI); // Every emitted instruction takes the call's location.
+  if (Pl.How == Strategy::Datapath && !Pl.IsDouble && Pl.Rung == RungId::Instruction)
+    referenceEmulation(*CI->getModule());
   auto DeleteUnused = compat::scopeExit([&] {
     for (Instruction *I : reverse(Emitted)) {
       if (isInstructionTriviallyDead(I))

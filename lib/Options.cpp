@@ -66,7 +66,7 @@ static Error invalid(StringRef Param, StringRef Why) {
               "policy=guard|total|leave, variant={2}, max-abs-error=E, "
               "max-rel-error=E, scene=FILE, double, no-double, max-chain=N, "
               "min-gain=G, opt-in-only, no-missed-remarks, no-cost-model, "
-              "defer-loop-choice)",
+              "defer-loop-choice, isa=xfastpow|none)",
               Param, Why, rungNames())
           .str(),
       inconvertibleErrorCode());
@@ -113,6 +113,10 @@ Expected<FastpowOptions> parseFastpowOptions(StringRef Params) {
       if (!parseMinGain(Param, Gain))
         return invalid(Param, "not a speed-up in [0.5, 100]");
       Opts.MinGain = Gain;
+    } else if (Param.consume_front("isa=")) {
+      if (Param != "xfastpow" && Param != "none")
+        return invalid(Param, "unknown instruction set extension (xfastpow or none)");
+      Opts.XFastpow = Param == "xfastpow";
     } else if (Param == "defer-loop-choice") {
       Opts.DeferLoopChoice = true;
     } else if (Param == "double") {

@@ -58,6 +58,12 @@ struct FastpowOptions {
   /// scene's base range and exponent range as facts.
   std::optional<Scene> SceneFacts;
   std::string ScenePath;
+  /// The target's cores have the Fastpow unit (docs/XFASTPOW.md): on RISC-V
+  /// the xfastpow rung, one instruction, becomes the default.
+  bool XFastpow = false;
+  /// Report an option the module's target cannot honour (off for clang's
+  /// early run, so that it is said once).
+  bool CheckTarget = true;
 
   bool hasBudget() const { return MaxAbsError > 0 || MaxRelError > 0; }
   /// Emit missed remarks (off for the early run in clang's pipeline, where
@@ -69,7 +75,7 @@ struct FastpowOptions {
 ///   policy=guard|total|leave; variant=RUNG; max-abs-error=E;
 ///   max-rel-error=E; scene=FILE; double / no-double;
 ///   max-chain=N; min-gain=G; opt-in-only; no-missed-remarks; no-cost-model;
-///   defer-loop-choice. Unknown or
+///   defer-loop-choice; isa=xfastpow|none. Unknown or
 ///   malformed parameters are an error.
 llvm::Expected<FastpowOptions> parseFastpowOptions(llvm::StringRef Params);
 

@@ -76,9 +76,12 @@ struct Plan {
   /// (SharedSequences.h): the guard and the sequence out of line.
   bool Shared = false;
 
-  /// The fixed-point core (the paper's rung and double calls).
+  /// The fixed-point core (the paper's rung, the instruction's exponent
+  /// register and double calls).
   const Core &core() const { return Wide ? WideCore : PaperCore; }
-  bool fixedPoint() const { return IsDouble || Rung == RungId::Paper; }
+  bool fixedPoint() const {
+    return IsDouble || Rung == RungId::Paper || Rung == RungId::Instruction;
+  }
   /// What the guard of a run-time exponent checks: 0 <= s < this (8.16
   /// holds s below 256; inf: the sign only).
   double runtimeExponentLimit() const {

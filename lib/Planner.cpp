@@ -152,19 +152,43 @@ std::string budgetText(const FastpowOptions &Opts) {
   return Text;
 }
 
-/// The rungs a call may take: the one the user named (or fmul), or with a
-/// budget every rung whose bounds meet it. Double calls have the paper's
-/// datapath only. Empty, with \p Why, when nothing meets the budget.
+/// The rungs a call may take: the one the user named (or the target's
+/// default), or with a budget every rung whose bounds meet it. Double calls
+/// have the paper's datapath only. Empty, with \p Why, when nothing meets
+/// the budget.
 SmallVector<RungId, NumRungs> candidateRungs(const FastpowOptions &Opts, bool IsDouble,
-                                             bool GPU, bool Vector, std::string &Why) {
+                                             const Triple &T, bool Vector, std::string &Why) {
   SmallVector<RungId, NumRungs> Ids;
-  // The hw rung needs the GPUs' units, which exist for scalars only.
-  auto Emittable = [&](const Rung &R) { return !R.GPUOnly || (GPU && !Vector); };
-  RungId Default = GPU && !Vector ? RungId::Hardware : RungId::Fmul;
+  bool GPU = T.isNVPTX() || T.isAMDGPU();
+  bool XFastpow = Opts.XFastpow && T.isRISCV();
+  // The target rungs' units take one value: scalar calls only.
+  auto Emittable = [&](const Rung &R) {
+    switch (R.Needs) {
+    case RungNeeds::Nothing:
+      return true;
+    case RungNeeds::GPU:
+      return GPU && !Vector;
+    case RungNeeds::XFastpow:
+      return XFastpow && !Vector;
+    }
+    return false;
+  };
+  auto NotEmittable = [&](const Rung &R) {
+    return R.Needs == RungNeeds::GPU
+               ? formatv("rung '{0}' needs a scalar call on an NVPTX or AMDGPU target", R.Name).str()
+               : formatv("rung '{0}' needs a scalar call on a RISC-V target with "
+                         "-fast-specular-isa=xfastpow (fastpow<isa=xfastpow>)",
+                         R.Name)
+                     .str();
+  };
+  RungId Default = Vector    ? RungId::Fmul
+                   : GPU      ? RungId::Hardware
+                   : XFastpow ? RungId::Instruction
+                              : RungId::Fmul;
   if (IsDouble || Opts.Rung || !Opts.hasBudget()) {
     const Rung &R = rung(IsDouble ? RungId::Paper : Opts.Rung.value_or(Default));
     if (!Emittable(R))
-      Why = formatv("rung '{0}' needs a scalar call on an NVPTX or AMDGPU target", R.Name).str();
+      Why = NotEmittable(R);
     else if (withinBudget(R, Opts))
       Ids.push_back(R.Id);
     else
@@ -331,7 +355,10 @@ static Decision costed(const PowCall &P, Plan Pl, const TargetTransformInfo &TTI
     unsigned Bits = TTI.getRegisterBitWidth(TargetTransformInfo::RGK_FixedWidthVector)
                         .getFixedValue();
     unsigned VF = Bits / Ty->getScalarSizeInBits();
-    double PerLane = VF > 1 ? loweringCost(P, Pl, TTI, VF).Throughput / VF : HUGE_VAL;
+    // (The target rungs' units are scalar.)
+    double PerLane = VF > 1 && !Pl.row().targetOnly()
+                         ? loweringCost(P, Pl, TTI, VF).Throughput / VF
+                         : HUGE_VAL;
     if (PerLane * Ctx.MinGain <= Pl.CallCost) {
       if (Ctx.LeaveChoices)
         return Decision::leave("LaterRun", "it pays only if the loop vectorizes, which "
@@ -478,7 +505,7 @@ Decision planPow(const PowCall &P, const TargetLibraryInfo &TLI,
   // (without a budget there is one: the named rung, or fmul).
   std::string NoRungWhy;
   SmallVector<RungId, NumRungs> Candidates =
-      candidateRungs(Opts, Pl.IsDouble, compat::isGPU(*P.Call->getModule()),
+      candidateRungs(Opts, Pl.IsDouble, compat::targetTriple(*P.Call->getModule()),
                      Ty->isVectorTy(), NoRungWhy);
   if (Candidates.empty())
     return Decision::leave("NoRungWithinBudget", NoRungWhy);

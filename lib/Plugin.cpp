@@ -85,7 +85,8 @@ struct CommandLine {
   cl::opt<RungId> Variant{
       "fast-specular-variant", cl::init(RungId::Fmul),
       cl::desc("The rung of the accuracy ladder for float pow calls (default: "
-               "fmul, hw on NVPTX and AMDGPU; with an error budget the cheapest "
+               "fmul, hw on NVPTX and AMDGPU, xfastpow on RISC-V with "
+               "-fast-specular-isa=xfastpow; with an error budget the cheapest "
                "rung that meets it)"),
       cl::values(clEnumValN(RungId::Paper, "paper", rung(RungId::Paper).Summary),
                  clEnumValN(RungId::Fmul, "fmul", rung(RungId::Fmul).Summary),
@@ -93,7 +94,9 @@ struct CommandLine {
                  clEnumValN(RungId::Poly4, "poly4", rung(RungId::Poly4).Summary),
                  clEnumValN(RungId::Poly5, "poly5", rung(RungId::Poly5).Summary),
                  clEnumValN(RungId::Poly6, "poly6", rung(RungId::Poly6).Summary),
-                 clEnumValN(RungId::Hardware, "hw", rung(RungId::Hardware).Summary))};
+                 clEnumValN(RungId::Hardware, "hw", rung(RungId::Hardware).Summary),
+                 clEnumValN(RungId::Instruction, "xfastpow",
+                            rung(RungId::Instruction).Summary))};
 
   cl::opt<double, false, BudgetParser> MaxAbsError{
       "fast-specular-max-abs-error", cl::init(0.0), cl::value_desc("E"),
@@ -123,6 +126,15 @@ struct CommandLine {
                "at least G times faster than the call on the target CPU (default "
                "1.25; in functions annotated FASTPOW_ENABLE the user decides: no "
                "cost model unless this is given)")};
+
+  enum class Extension { None, XFastpow };
+  cl::opt<Extension> ISA{
+      "fast-specular-isa", cl::init(Extension::None),
+      cl::desc("Instruction set extensions the target's cores have: xfastpow, "
+               "the Fastpow unit as a RISC-V custom-0 instruction (docs/XFASTPOW.md), "
+               "which then replaces pow calls on riscv32 and riscv64 targets"),
+      cl::values(clEnumValN(Extension::XFastpow, "xfastpow", "the Fastpow instruction"),
+                 clEnumValN(Extension::None, "none", "no extension (default)"))};
 
   cl::opt<bool> AllowDouble{
       "fast-specular-double", cl::init(false),
@@ -203,6 +215,8 @@ static FastpowOptions pipelineOptions(bool Late, bool LTOPreLink = false) {
   Opts.MaxChainMultiplies = CL.MaxChain;
   Opts.OptInOnly = !CL.FastSpecular;
   Opts.ReportMissed = Late;
+  Opts.XFastpow = CL.ISA == CommandLine::Extension::XFastpow;
+  Opts.CheckTarget = Late;
   return Opts;
 }
 

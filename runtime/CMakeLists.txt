@@ -1,4 +1,4 @@
-add_library(fastpow_runtime STATIC fastpow.cpp)
+add_library(fastpow_runtime STATIC fastpow.cpp xfastpow_emulation.cpp)
 target_include_directories(fastpow_runtime PUBLIC $<BUILD_INTERFACE:${CMAKE_SOURCE_DIR}/include>
                            $<INSTALL_INTERFACE:include>)
 # The reference's float steps (one multiply, conversions) must be the IEEE

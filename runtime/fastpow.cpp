@@ -91,9 +91,10 @@ uint32_t fastpow_rung_bits(int R, uint32_t BaseBits, float S) {
     return fastpowPolyBits(O, BaseBits, S, *Row.Poly);
   if (Row.Id == RungId::Fmul)
     return fastpowFmulBits(O, BaseBits, S);
-  if (Row.GPUOnly) // A model of the GPU's units, not their bits.
+  if (Row.Needs == RungNeeds::GPU) // A model of the GPU's units, not their bits.
     return S == 0.0f ? bitsOf(1.0f) : bitsOf(std::exp2(S * std::log2(floatOf(BaseBits))));
-  if (S < PaperCore.ExponentLimit) // The paper rung: 8.16, 16.16 from 256.
+  // The paper rung and the instruction: 8.16, 16.16 from 256.
+  if (S < PaperCore.ExponentLimit)
     return fastpow_bits(BaseBits, fastpow_exponent_to_fixed(S));
   return fastpow_wide_bits(BaseBits, fastpow_exponent_to_fixed_wide(S));
 }

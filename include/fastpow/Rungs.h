@@ -19,7 +19,14 @@
 
 namespace fastpow {
 
-enum class RungId : uint8_t { Paper, Fmul, Poly3, Poly4, Poly5, Poly6, Hardware };
+enum class RungId : uint8_t { Paper, Fmul, Poly3, Poly4, Poly5, Poly6, Hardware, Instruction };
+
+/// What a rung needs of the target beyond an integer and float unit.
+enum class RungNeeds : uint8_t {
+  Nothing,
+  GPU,      // NVPTX or AMDGPU's approximate log2 and exp2 units.
+  XFastpow, // The Fastpow unit as a RISC-V custom instruction (docs/XFASTPOW.md).
+};
 
 struct Rung {
   RungId Id;
@@ -30,7 +37,9 @@ struct Rung {
   double MaxAbsError;     // |fast - x^s| for x in [0, 1], s in its domain.
   double MaxRelError;     // For results of at least 2^-125; inf: unbounded.
   const PolyRung *Poly;   // Polynomial rungs; null for the segment rungs.
-  bool GPUOnly = false;   // Emitted only for NVPTX and AMDGPU targets.
+  RungNeeds Needs = RungNeeds::Nothing;
+  /// A scalar-only rung for one kind of target (its units take one value).
+  bool targetOnly() const { return Needs != RungNeeds::Nothing; }
 };
 
 constexpr double Unbounded = std::numeric_limits<double>::infinity();
@@ -72,7 +81,14 @@ inline constexpr Rung Rungs[] = {
     {RungId::Hardware, "hw", // GPU only
      "the GPU's approximate log2 and exp2 units (NVPTX lg2.approx/ex2.approx, "
      "AMDGPU v_log_f32/v_exp_f32) around s * log2 x",
-     256.0, 256.0, 5.0e-5, Unbounded, nullptr, true},
+     256.0, 256.0, 5.0e-5, Unbounded, nullptr, RungNeeds::GPU},
+    // ISA only: the paper's unit itself (hw/rtl/fastpow_unit.v), one
+    // instruction on a RISC-V core that has it (-fast-specular-isa=xfastpow).
+    // Its bits are the paper rung's, which the RTL is tested against.
+    {RungId::Instruction, "xfastpow", // ISA only
+     "the Fastpow unit as one RISC-V custom-0 instruction: the paper rung's "
+     "bits (8.16 exponent, 16.16 from s = 256)",
+     65536.0, 256.0, 0.0197, Unbounded, nullptr, RungNeeds::XFastpow},
 };
 
 constexpr unsigned NumRungs = sizeof(Rungs) / sizeof(Rungs[0]);

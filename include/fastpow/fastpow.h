@@ -89,6 +89,21 @@ float fastpowf_total(float x, float s);
 float fastpow_chain_f32(float x, unsigned n);
 double fastpow_chain_f64(double x, unsigned n);
 
+/* The Fastpow instruction (docs/XFASTPOW.md): rd's low 32 bits for its
+ * funct3 (0: rs2 is the 8.16 exponent, its low 24 bits; 1: 16.16) and the
+ * operands' low 32 bits. The paper rung's datapath: what hw/'s unit computes. */
+uint32_t fastpow_xfastpow(uint32_t funct3, uint32_t rs1, uint32_t rs2);
+
+/* Trap and emulate the instruction where the core lacks the unit: on RISC-V
+ * Linux a SIGILL handler computes it with the reference. Installed at
+ * start-up in every program with xfastpow code; 0 on success (also when it
+ * already is), -1 elsewhere. Other illegal instructions go to the previous
+ * handler. */
+int fastpow_install_emulation(void);
+
+/* How many fastpow instructions the handler has emulated. */
+unsigned long fastpow_emulated_count(void);
+
 /* The largest |fastpowf(x, s) - pow(x, s)| for x in [0, 1], s in [0, 256),
  * as measured in docs/ACCURACY.md; the pass's remarks quote the same bound. */
 double fastpow_max_abs_error(void);

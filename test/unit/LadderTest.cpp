@@ -92,7 +92,7 @@ TEST_P(Ladder, WithinItsBounds) {
   // The bound is measured, not slack: the worst case is within 3x of it.
   // (The GPU rung's runtime is a model of the hardware: its bound is the
   // hardware's, derived.)
-  if (!row().GPUOnly)
+  if (row().Needs != RungNeeds::GPU)
     EXPECT_GT(Worst, row().MaxAbsError / 3);
 }
 
@@ -118,7 +118,7 @@ INSTANTIATE_TEST_SUITE_P(Rungs, Ladder,
                          rungName);
 
 TEST(Ladder, RungsGrowMoreAccurate) {
-  for (unsigned I = 2; I < NumRungs && !Rungs[I].GPUOnly; ++I)
+  for (unsigned I = 2; I < NumRungs && !Rungs[I].targetOnly(); ++I)
     EXPECT_LT(Rungs[I].MaxAbsError, Rungs[I - 1].MaxAbsError) << Rungs[I].Name;
   // The two targets: 1e-4 absolute, 1e-3 relative.
   EXPECT_LE(rung(RungId::Poly5).MaxAbsError, 1e-4);

@@ -25,7 +25,7 @@ file(STRINGS ${CMAKE_SOURCE_DIR}/include/fastpow/Rungs.h rung_rows
 set(rungs)
 set(rungs_inc "")
 foreach(row ${rung_rows})
-  if(row MATCHES "GPU only") # Emitted for NVPTX and AMDGPU only.
+  if(row MATCHES "(GPU|ISA) only") # Emitted for NVPTX and AMDGPU, or RISC-V xfastpow, only.
     continue()
   endif()
   string(REGEX REPLACE ".*\"([a-z0-9]+)\".*" "\\1" name "${row}")

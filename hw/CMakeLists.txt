@@ -1,0 +1,46 @@
+# hw/: an RTL model of the Fastpow unit (hw/rtl), its Verilator testbench
+# against the runtime reference (ctest hw-rtl) and a Yosys area comparison
+# with a plain 24x24 multiplier (ctest hw-synth). See hw/README.md.
+# Both parts are optional: without Verilator or Yosys they are skipped with
+# a warning.
+
+set(FASTPOW_HW_DIR ${CMAKE_CURRENT_SOURCE_DIR})
+
+# --- Synthesis (Yosys, generic gates) ---------------------------------------
+find_program(FASTPOW_YOSYS yosys)
+find_program(FASTPOW_HW_PYTHON3 python3)
+if(FASTPOW_YOSYS AND FASTPOW_HW_PYTHON3)
+  add_test(NAME hw-synth
+           COMMAND ${FASTPOW_HW_PYTHON3} ${FASTPOW_HW_DIR}/synth/synth.py
+                   --yosys ${FASTPOW_YOSYS} --check
+                   --workdir ${CMAKE_CURRENT_BINARY_DIR}/synth)
+  set_tests_properties(hw-synth PROPERTIES TIMEOUT 300 LABELS hw)
+else()
+  message(WARNING "Fastpow hw: yosys or python3 not found; the hw-synth test is skipped")
+endif()
+
+# --- Simulation (Verilator) -------------------------------------------------
+find_package(verilator HINTS $ENV{VERILATOR_ROOT} QUIET)
+if(NOT verilator_FOUND)
+  message(WARNING "Fastpow hw: Verilator not found (set VERILATOR_ROOT); "
+                  "the RTL testbench (hw-rtl) is skipped")
+  return()
+endif()
+
+add_executable(fastpow-rtl-tb tb/tb_fastpow.cpp)
+set(FASTPOW_HW_RTL ${FASTPOW_HW_DIR}/rtl/fastpow_unit.v ${FASTPOW_HW_DIR}/rtl/mul_csa.v)
+# Two models of the same RTL: WIDE=1 (8.16 and 16.16) and WIDE=0 (the paper's).
+verilate(fastpow-rtl-tb PREFIX Vfastpow_unit_w TOP_MODULE fastpow_unit
+         SOURCES ${FASTPOW_HW_RTL}
+         VERILATOR_ARGS -O3 -Wall -GWIDE=1
+         OPT_FAST -O2 OPT_SLOW -O1 OPT_GLOBAL -O2)
+verilate(fastpow-rtl-tb PREFIX Vfastpow_unit_p TOP_MODULE fastpow_unit
+         SOURCES ${FASTPOW_HW_RTL}
+         VERILATOR_ARGS -O3 -Wall -GWIDE=0
+         OPT_FAST -O2 OPT_SLOW -O1 OPT_GLOBAL -O2)
+target_link_libraries(fastpow-rtl-tb PRIVATE fastpow_runtime)
+target_compile_features(fastpow-rtl-tb PRIVATE cxx_std_17)
+# Optimized whatever the build type (a later -O wins over CMake's -O0).
+target_compile_options(fastpow-rtl-tb PRIVATE -O2)
+add_test(NAME hw-rtl COMMAND fastpow-rtl-tb)
+set_tests_properties(hw-rtl PROPERTIES TIMEOUT 600 LABELS hw)

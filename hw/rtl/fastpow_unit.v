@@ -1,0 +1,187 @@
+// fastpow_unit.v - pipelined Fastpow unit: out = bits of x^s, the
+// approximation of Kwon, Park and Kyung, bit exact with the runtime
+// reference (include/fastpow/Datapath.h, fastpowBits with ScalarOps) on
+// every input bit pattern:
+//   8.16 mode : out_result = fastpow_bits(in_base, in_exp & 32'h00FFFFFF)
+//               (the paper's 24-bit exponent register; in_exp[31:24] ignored)
+//   16.16 mode: out_result = fastpow_wide_bits(in_base, in_exp)
+//               (only with WIDE = 1 and in_wide = 1)
+//
+// Parameter WIDE: 0 = the paper's 8.16-only unit (25x24 multiplier: the
+// shifted 8.23 log is 25 bits wide for out-of-domain bases, so 25 rows are
+// needed to be exact on every input; in_wide is ignored). 1 = 32x32
+// multiplier, both modes (in 8.16 mode the exponent enters as S << 7 so that
+// both modes share one product format, 16.39 -> shift by 16).
+//
+// Timing: one input per cycle, no stalls. An input is sampled on a rising
+// edge E (in_valid = 1 there); its result is registered on edge E+3 and is
+// on out_result / out_valid from then until edge E+4, where a consumer
+// clocked by clk captures it: latency 4 cycles (four register stages, the
+// output is a register), throughput 1 result per cycle. out_valid is
+// in_valid delayed by exactly 4 cycles (rst_n: synchronous, active low,
+// clears the valid bits only; the data registers are not reset).
+//
+// Stages (Datapath.h functions in brackets):
+//  1 [negLogOfFloat] Mag = x & 7FFFFFFF; subnormals renormalized by a
+//    leading-zero count and a shift (intToFloatBits, ExtraLog = 149 << 23);
+//    the segment offset chosen by frac[22:21] (threeSegments, the paper's
+//    select form, equal to the max-of-lines form for every frac); NegLog =
+//    ExtraLog - Normal + Offset (three operands: CSA + 32-bit adder, Fig. 6).
+//    Also the saturation conditions of [saturate] (x == 1.0, Mag == 0,
+//    s == 0), carried down the pipe as two bits.
+//  2 [powOfNegLog, mulWide] LogIn = NegLog >> 7 (8.16) or NegLog (16.16)
+//    times S: partial products reduced to sum + carry (mul_csa).
+//  3 [powOfNegLog] final carry-propagate adder of the product; the underflow
+//    compare (Product >= 126 << (23 + ProductShift)), n = integer part of
+//    Scaled (7 bits suffice when there is no underflow) and y (23 bits).
+//  4 [twoToMinus, saturate] eta = 7FFFFF - y = ~y, mantissa = the three
+//    2^eta segments on 23 bits (23-bit CSA, Fig. 7; its value lies in
+//    [0, 7FFFFE] for every eta, so no carry reaches the exponent), biased
+//    exponent 126 - n (8-bit subtracter), underflow -> 0, then the
+//    saturation mux (x == 1 -> 1.0, x == +-0 -> 0, s == 0 -> 1.0, in
+//    increasing precedence).
+module fastpow_unit #(
+    parameter WIDE = 1
+) (
+    input  wire        clk,
+    input  wire        rst_n,
+    input  wire        in_valid,
+    input  wire        in_wide,
+    input  wire [31:0] in_base,
+    input  wire [31:0] in_exp,
+    output reg         out_valid,
+    output reg  [31:0] out_result
+);
+  localparam WA = (WIDE != 0) ? 32 : 25;  // log operand
+  localparam WB = (WIDE != 0) ? 32 : 24;  // exponent operand
+  localparam W = WA + WB;  // product
+  localparam PS = (WIDE != 0) ? 16 : 9;  // ProductShift (product -> 16.23)
+
+  // ------------------------------------------------------------------
+  // Stage 1: -log2 |x| in 8.23 (negLogOfFloat) and the saturation flags.
+  // ------------------------------------------------------------------
+  wire        mode_wide = (WIDE != 0) & in_wide;
+  wire [30:0] mag = in_base[30:0];
+  wire        mag_zero = (mag == 31'd0);
+  wire        is_sub = (mag[30:23] == 8'd0);  // Mag < 2^-126 (0 included)
+
+  // Leading zeros of the 23-bit subnormal mantissa (23 when it is 0).
+  reg  [ 4:0] lz;
+  integer     k;
+  always @* begin
+    lz = 5'd23;
+    for (k = 0; k < 23; k = k + 1) if (mag[k]) lz = 5'd22 - k[4:0];
+  end
+  // float(m) for the subnormal integer m = mag[22:0] (exact): exponent
+  // 127 + msb = 149 - lz, fraction = m shifted up to drop the leading one.
+  wire [ 5:0] sub_shift = {1'b0, lz} + 6'd1;
+  wire [22:0] sub_frac = mag[22:0] << sub_shift;  // bits above 22 drop
+  wire [ 7:0] sub_exp = 8'd148 - {3'd0, lz};
+  wire [31:0] sub_float = mag_zero ? 32'd0 : {1'b0, sub_exp, sub_frac};
+  wire [31:0] normal = is_sub ? sub_float : {1'b0, mag};
+  wire [31:0] extra_log = is_sub ? (32'd149 << 23) : 32'd0;
+  wire [22:0] frac = normal[22:0];
+  wire [31:0] quarter = {11'd0, frac[22:2]};
+  localparam [31:0] LOGK0 = 32'd127 << 23;
+  localparam [31:0] LOGK1 = (32'd127 << 23) - (32'd1 << 19);
+  localparam [31:0] LOGK2 = (32'd127 << 23) - (32'd1 << 21);
+  wire [31:0] log_offset = (frac[22:21] == 2'd0) ? (LOGK0 - quarter) :
+                           (frac[22:21] == 2'd3) ? (LOGK2 + quarter) : LOGK1;
+  wire [31:0] neglog = extra_log - normal + log_offset;
+
+  // Multiplier operands.
+  wire [WA-1:0] mul_a;
+  wire [WB-1:0] mul_b;
+  generate
+    if (WIDE != 0) begin : g_wide_ops
+      assign mul_a = mode_wide ? neglog : {7'd0, neglog[31:7]};
+      assign mul_b = mode_wide ? in_exp : {1'b0, in_exp[23:0], 7'd0};
+    end else begin : g_paper_ops
+      assign mul_a = neglog[31:7];
+      assign mul_b = in_exp[23:0];
+    end
+  endgenerate
+
+  wire s_zero = mode_wide ? (in_exp == 32'd0) : (in_exp[23:0] == 24'd0);
+  wire x_one = (in_base == 32'h3F80_0000);
+  // Forced result: s == 0 -> 1.0, else x == +-0 -> 0, else x == 1 -> 1.0.
+  wire force_res = s_zero | mag_zero | x_one;
+  wire force_one = s_zero | (~mag_zero & x_one);
+
+  reg [WA-1:0] s1_a;
+  reg [WB-1:0] s1_b;
+  reg s1_force, s1_one, s1_valid;
+
+  // ------------------------------------------------------------------
+  // Stage 2: partial products -> carry-save sum + carry.
+  // ------------------------------------------------------------------
+  wire [W-1:0] csa_sum, csa_carry;
+  mul_csa #(
+      .WA(WA),
+      .WB(WB)
+  ) u_csa (
+      .a(s1_a),
+      .b(s1_b),
+      .sum(csa_sum),
+      .carry(csa_carry)
+  );
+  reg [W-1:0] s2_sum, s2_carry;
+  reg s2_force, s2_one, s2_valid;
+
+  // ------------------------------------------------------------------
+  // Stage 3: final adder, underflow, n and y.
+  // ------------------------------------------------------------------
+  wire [W-1:0] product = s2_sum + s2_carry;
+  wire underflow = (product[W-1:23+PS] >= 126);
+  reg s3_uf, s3_force, s3_one, s3_valid;
+  reg [6:0] s3_n;
+  reg [22:0] s3_y;
+
+  // ------------------------------------------------------------------
+  // Stage 4: 2^eta segments, exponent field, underflow, saturation.
+  // ------------------------------------------------------------------
+  wire [22:0] eta = ~s3_y;  // 7FFFFF - y
+  wire [22:0] eq = {2'd0, eta[22:2]};
+  wire [22:0] mant = (eta[22:21] == 2'd0) ? (eta - eq) :
+                     (eta[22:21] == 2'd3) ? (eta + eq - 23'h200000) : (eta - 23'h080000);
+  wire [7:0] exp_field = 8'd126 - {1'b0, s3_n};
+  wire [31:0] pow_bits = s3_uf ? 32'd0 : {1'b0, exp_field, mant};
+  wire [31:0] result = s3_force ? (s3_one ? 32'h3F80_0000 : 32'd0) : pow_bits;
+
+  always @(posedge clk) begin
+    // Data registers: loaded every cycle (no enable, no reset).
+    s1_a <= mul_a;
+    s1_b <= mul_b;
+    s1_force <= force_res;
+    s1_one <= force_one;
+    s2_sum <= csa_sum;
+    s2_carry <= csa_carry;
+    s2_force <= s1_force;
+    s2_one <= s1_one;
+    s3_uf <= underflow;
+    s3_n <= product[PS+29:PS+23];
+    s3_y <= product[PS+22:PS];
+    s3_force <= s2_force;
+    s3_one <= s2_one;
+    out_result <= result;
+  end
+
+  always @(posedge clk) begin
+    if (!rst_n) begin
+      s1_valid  <= 1'b0;
+      s2_valid  <= 1'b0;
+      s3_valid  <= 1'b0;
+      out_valid <= 1'b0;
+    end else begin
+      s1_valid  <= in_valid;
+      s2_valid  <= s1_valid;
+      s3_valid  <= s2_valid;
+      out_valid <= s3_valid;
+    end
+  end
+
+  // Bits that do not influence the result (named *unused* for the linter):
+  // the exponent's top byte in 8.16-only units, the product's low bits,
+  // the fraction's two LSBs (q = frac >> 2), the log's 7 LSBs (8.16 only).
+  wire unused_ok = &{1'b0, in_wide, in_exp[31:24], product[PS-1:0], frac[1:0], neglog[6:0]};
+endmodule

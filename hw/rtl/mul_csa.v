@@ -1,0 +1,33 @@
+// mul_csa.v - carry-save partial-product reduction of an unsigned WA x WB
+// multiplier: the first of the two multiplier stages of the Fastpow unit
+// (and of mul24). sum + carry (mod 2^(WA+WB)) is the exact product a * b;
+// the final carry-propagate adder is the second stage, in the instantiating
+// module. The reduction is a linear carry-save array (one row of 3:2
+// counters per partial product), not the paper's Booth-encoded Wallace tree:
+// the same function and about the same number of full adders, with more
+// logic depth. Combinational, Verilog-2005.
+module mul_csa #(
+    parameter WA = 24,
+    parameter WB = 24
+) (
+    input  wire [WA-1:0]    a,
+    input  wire [WB-1:0]    b,
+    output reg  [WA+WB-1:0] sum,
+    output reg  [WA+WB-1:0] carry
+);
+  localparam W = WA + WB;
+  reg [W-1:0] pp;
+  reg [W-1:0] s_next;
+  integer i;
+  always @* begin
+    sum   = {W{1'b0}};
+    carry = {W{1'b0}};
+    for (i = 0; i < WB; i = i + 1) begin
+      pp     = b[i] ? ({{WB{1'b0}}, a} << i) : {W{1'b0}};
+      // 3:2 counter row: sum + carry + pp = s_next + (majority << 1).
+      s_next = sum ^ carry ^ pp;
+      carry  = ((sum & carry) | (sum & pp) | (carry & pp)) << 1;
+      sum    = s_next;
+    end
+  end
+endmodule
