@@ -60,6 +60,11 @@ add_subdirectory(lib)
 add_subdirectory(tools)
 if(FASTPOW_BUILD_TESTS)
   add_subdirectory(test)
+  # The Fastpow unit's RTL (hw/README.md): its tests need no LLVM, so the
+  # sanitizer build leaves them to the plain ones.
+  if(NOT FASTPOW_SANITIZE)
+    add_subdirectory(hw)
+  endif()
 endif()
 
 # cmake --install: the plugin, the headers, the runtime and a package file,

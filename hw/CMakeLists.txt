@@ -27,16 +27,33 @@ if(NOT verilator_FOUND)
   return()
 endif()
 
+# Lint: the RTL must stay clean under verilator --lint-only -Wall (both
+# WIDE values); the models themselves are built with -Wno-fatal so that a
+# newer Verilator's new warning does not break the project's build.
+find_program(FASTPOW_VERILATOR verilator HINTS $ENV{VERILATOR_ROOT}/bin)
+if(FASTPOW_VERILATOR)
+  foreach(wide 0 1)
+    add_test(NAME hw-lint-wide${wide}
+             COMMAND ${FASTPOW_VERILATOR} --lint-only -Wall -GWIDE=${wide} --top-module fastpow_unit
+                     ${FASTPOW_HW_DIR}/rtl/fastpow_unit.v ${FASTPOW_HW_DIR}/rtl/mul_csa.v)
+    set_tests_properties(hw-lint-wide${wide} PROPERTIES LABELS hw)
+  endforeach()
+  add_test(NAME hw-lint-mul24
+           COMMAND ${FASTPOW_VERILATOR} --lint-only -Wall --top-module mul24
+                   ${FASTPOW_HW_DIR}/rtl/mul24.v ${FASTPOW_HW_DIR}/rtl/mul_csa.v)
+  set_tests_properties(hw-lint-mul24 PROPERTIES LABELS hw)
+endif()
+
 add_executable(fastpow-rtl-tb tb/tb_fastpow.cpp)
 set(FASTPOW_HW_RTL ${FASTPOW_HW_DIR}/rtl/fastpow_unit.v ${FASTPOW_HW_DIR}/rtl/mul_csa.v)
 # Two models of the same RTL: WIDE=1 (8.16 and 16.16) and WIDE=0 (the paper's).
 verilate(fastpow-rtl-tb PREFIX Vfastpow_unit_w TOP_MODULE fastpow_unit
          SOURCES ${FASTPOW_HW_RTL}
-         VERILATOR_ARGS -O3 -Wall -GWIDE=1
+         VERILATOR_ARGS -O3 -Wall -Wno-fatal -GWIDE=1
          OPT_FAST -O2 OPT_SLOW -O1 OPT_GLOBAL -O2)
 verilate(fastpow-rtl-tb PREFIX Vfastpow_unit_p TOP_MODULE fastpow_unit
          SOURCES ${FASTPOW_HW_RTL}
-         VERILATOR_ARGS -O3 -Wall -GWIDE=0
+         VERILATOR_ARGS -O3 -Wall -Wno-fatal -GWIDE=0
          OPT_FAST -O2 OPT_SLOW -O1 OPT_GLOBAL -O2)
 target_link_libraries(fastpow-rtl-tb PRIVATE fastpow_runtime)
 target_compile_features(fastpow-rtl-tb PRIVATE cxx_std_17)

@@ -3,6 +3,7 @@ add_subdirectory(unit)
 add_subdirectory(lit)
 add_subdirectory(exec)
 add_subdirectory(fuzz)
+add_subdirectory(riscv)
 
 # .ci/run must run the README's test command verbatim.
 add_test(NAME ci-runs-readme-command

@@ -76,7 +76,7 @@ module fastpow_unit #(
   // 127 + msb = 149 - lz, fraction = m shifted up to drop the leading one.
   wire [ 5:0] sub_shift = {1'b0, lz} + 6'd1;
   wire [22:0] sub_frac = mag[22:0] << sub_shift;  // bits above 22 drop
-  wire [ 7:0] sub_exp = 8'd148 - {3'd0, lz};
+  wire [ 7:0] sub_exp = 8'd149 - {3'd0, lz};
   wire [31:0] sub_float = mag_zero ? 32'd0 : {1'b0, sub_exp, sub_frac};
   wire [31:0] normal = is_sub ? sub_float : {1'b0, mag};
   wire [31:0] extra_log = is_sub ? (32'd149 << 23) : 32'd0;

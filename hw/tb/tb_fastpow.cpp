@@ -3,7 +3,8 @@
 // Drives two verilated fastpow_unit models, WIDE=1 (Vfastpow_unit_w: 8.16 and
 // 16.16 modes) and WIDE=0 (Vfastpow_unit_p: the paper's 8.16-only unit),
 // with a new input on every cycle, and compares every result with the
-// runtime reference of the same process:
+// runtime reference of the same process: the instruction's semantics,
+// fastpow_xfastpow(funct3, x, s) (include/fastpow/XFastpow.h), which is
 //   8.16 : fastpow_bits(x, s & 0x00FFFFFF)   (24-bit exponent register)
 //   16.16: fastpow_wide_bits(x, s)
 // Each input's expected value waits in a queue with the cycle it was
@@ -51,7 +52,7 @@ uint32_t rnd() { // xorshift64*
 }
 
 uint32_t reference(uint32_t X, uint32_t S, bool Wide) {
-  return Wide ? fastpow_wide_bits(X, S) : fastpow_bits(X, S & 0x00FFFFFFu);
+  return fastpow_xfastpow(Wide ? 1 : 0, X, S);
 }
 
 struct Pending {

@@ -15,7 +15,7 @@
 ; RUN: not %fastpow-opt -fast-specular-min-gain=fast -passes=fastpow -disable-output %s 2>&1 | FileCheck %s --check-prefix=GAIN-OPTION
 ; RUN: %fastpow-opt -passes='fastpow<min-gain=1.5;defer-loop-choice>' -disable-output %s
 
-; POLICY:  fastpow: invalid fastpow pass parameter 'bogus': unknown policy (expected policy=guard|total|leave, variant=paper|fmul|poly3|poly4|poly5|poly6|hw, max-abs-error=E, max-rel-error=E, scene=FILE, double, no-double, max-chain=N, min-gain=G, opt-in-only, no-missed-remarks, no-cost-model, defer-loop-choice)
+; POLICY:  fastpow: invalid fastpow pass parameter 'bogus': unknown policy (expected policy=guard|total|leave, variant=paper|fmul|poly3|poly4|poly5|poly6|hw|xfastpow, max-abs-error=E, max-rel-error=E, scene=FILE, double, no-double, max-chain=N, min-gain=G, opt-in-only, no-missed-remarks, no-cost-model, defer-loop-choice, isa=xfastpow|none)
 ; GAIN:    fastpow: invalid fastpow pass parameter '0': not a speed-up in [0.5, 100]
 ; GAIN-OPTION: for the --fast-specular-min-gain option: 'fast' is not a speed-up in [0.5, 100]
 ; CHAIN:   fastpow: invalid fastpow pass parameter 'x': not a number of multiplies in 0..64

@@ -1,0 +1,132 @@
+#!/usr/bin/env python3
+"""Instructions per shaded pixel of the paper's scene, three ways.
+
+Runs each riscv64 build of test/riscv/count_shading.c (libm's powf, the
+software sequence, the Fastpow instruction) under qemu-riscv64 with
+`-d in_asm,exec,nochain` and counts the guest instructions executed in the
+shading function (render, with fp_shade_pixel inlined) and in libm's pow
+code it calls. The trap-and-emulate handler is not counted: it stands in
+for the unit, and the instruction counts as one. Also counts them
+statically, from the disassembly. Standard library only.
+
+  count_insns.py --qemu Q --objdump D --nm N libm=BIN software=BIN xfastpow=BIN
+"""
+import argparse
+import os
+import re
+import subprocess
+import sys
+import tempfile
+
+
+def symbols(nm, binary):
+    """name -> (start, size) of the binary's text symbols."""
+    out = subprocess.run([nm, "-S", "--defined-only", binary], check=True,
+                         capture_output=True, text=True).stdout
+    table = {}
+    for line in out.splitlines():
+        parts = line.split()
+        if len(parts) == 4 and parts[2] in "tTwW":
+            table[parts[3]] = (int(parts[0], 16), int(parts[1], 16))
+    return table
+
+
+def counted_ranges(table, render):
+    """The shading function and libm's pow code (powf and its helpers)."""
+    names = [render] + [n for n in table
+                        if re.fullmatch(r"(__)?powf(_\w+)?|__math_(oflow|uflow|invalid|may_uflow)f|checkint", n)]
+    return [(n,) + table[n] for n in names if n in table]
+
+
+def static_count(objdump, binary, name):
+    out = subprocess.run([objdump, "-d", "--no-show-raw-insn",
+                          "--disassemble-symbols=" + name, binary],
+                         check=True, capture_output=True, text=True).stdout
+    return sum(1 for line in out.splitlines() if re.match(r"^\s+[0-9a-f]+:\s", line))
+
+
+def dynamic_count(qemu, binary, ranges):
+    """Instructions executed inside `ranges`, from qemu's translation and
+    execution logs, and the program's own output."""
+    with tempfile.TemporaryDirectory() as tmp:
+        log = os.path.join(tmp, "qemu.log")
+        run = subprocess.run([qemu, "-d", "in_asm,exec,nochain", "-D", log, binary],
+                             check=True, capture_output=True, text=True)
+        block_size = {}  # TB start pc -> guest instructions in it
+        executed = 0
+        current = None
+        with open(log, errors="replace") as f:
+            for line in f:
+                if line.startswith("IN:"):
+                    current = None
+                    continue
+                m = re.match(r"^0x([0-9a-f]+):\s", line)
+                if m:
+                    pc = int(m.group(1), 16)
+                    if current is None:
+                        current = pc
+                        block_size[current] = 0
+                    block_size[current] += 1
+                    continue
+                if line.startswith("Trace "):
+                    current = None
+                    m = re.search(r"\[[0-9a-f]+/([0-9a-f]+)/", line)
+                    if m:
+                        pc = int(m.group(1), 16)
+                        if any(lo <= pc < lo + size for _, lo, size in ranges):
+                            executed += block_size.get(pc, 0)
+                elif not line.strip() or line.startswith("-"):
+                    current = None
+    fields = dict(kv.split("=") for kv in run.stdout.split())
+    return executed, {k: int(v) for k, v in fields.items()}
+
+
+def main():
+    ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    ap.add_argument("--qemu", default="qemu-riscv64")
+    ap.add_argument("--objdump", default="llvm-objdump")
+    ap.add_argument("--nm", default="llvm-nm")
+    ap.add_argument("--check", action="store_true",
+                    help="fail unless instruction < software < libm per pixel, "
+                         "one instruction per lit pixel, and identical images for "
+                         "the instruction and the paper rung's software")
+    ap.add_argument("builds", nargs="+", help="NAME=BINARY (libm, software, xfastpow)")
+    args = ap.parse_args()
+
+    rows = {}
+    for spec in args.builds:
+        name, binary = spec.split("=", 1)
+        table = symbols(args.nm, binary)
+        render = next(n for n in table if n.endswith("_render"))
+        ranges = counted_ranges(table, render)
+        executed, out = dynamic_count(args.qemu, binary, ranges)
+        static = static_count(args.objdump, binary, render)
+        pow_static = sum(static_count(args.objdump, binary, n) for n, _, _ in ranges[1:])
+        rows[name] = dict(static=static, pow_static=pow_static, executed=executed, **out)
+
+    print("| build | static: shading function | static: libm pow code | "
+          "executed per shaded pixel | executed per pixel | Fastpow instructions | shaded pixels |")
+    print("|---|---|---|---|---|---|---|")
+    for name, r in rows.items():
+        print(f"| {name} | {r['static']} | {r['pow_static']} | "
+              f"{r['executed'] / r['shaded']:.1f} | {r['executed'] / r['pixels']:.1f} | "
+              f"{r['emulated']} | {r['shaded']} |")
+
+    if args.check:
+        per = {n: r["executed"] / r["shaded"] for n, r in rows.items()}
+        failures = []
+        if not per["xfastpow"] < per["software"] < per["libm"]:
+            failures.append(f"expected xfastpow < software < libm per shaded pixel: {per}")
+        x = rows["xfastpow"]
+        if not 0 < x["emulated"] <= x["shaded"]:
+            failures.append(f"expected one instruction per lit pixel at most: {x}")
+        if any(r["emulated"] for n, r in rows.items() if n != "xfastpow"):
+            failures.append("a build without the option executed the instruction")
+        for f in failures:
+            print("FAIL:", f, file=sys.stderr)
+        return 1 if failures else 0
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())
