@@ -110,6 +110,9 @@ public:
   }
   Real selectReal(Bool C, Real T, Real F) { return B.CreateSelect(C, T, F); }
   Word truncToWord(Real A) { return B.CreateFPToSI(A, WordTy); }
+  Word roundToWord(Real A) {
+    return B.CreateFPToSI(B.CreateUnaryIntrinsic(llvm::Intrinsic::round, A), WordTy);
+  }
   Bool realIsZero(Real A) {
     return B.CreateFCmpOEQ(A, llvm::ConstantFP::get(A->getType(), 0.0));
   }

@@ -84,6 +84,18 @@ Value *runtimeFixed(IRBuilderBase &B, IRBuilderOps &O, Value *S, Type *WordTy) {
   return O.name(doubleExponentToFixed(O, Bits, Hi, Lo), "fastpow.s16");
 }
 
+/// A run-time float exponent of the instruction converted by the core's
+/// float unit, which a RISC-V core with F (or Zfinx) has: the guard (or the
+/// scene) keeps s in [0, 256), where that equals the integer conversion.
+bool convertsInFloat(const PowCall &P, const Plan &Pl) {
+  if (Pl.Rung != RungId::Instruction || Pl.IsDouble ||
+      !P.exponent()->getType()->isFloatTy())
+    return false;
+  StringRef Features =
+      P.Call->getFunction()->getFnAttribute("target-features").getValueAsString();
+  return Features.contains("+f,") || Features.ends_with("+f") || Features.contains("+zfinx");
+}
+
 /// The fmul core's exponent: s itself, as float lanes shaped like \p FloatTy
 /// (powi's integer, converted; a scalar one splatted for a vector base).
 Value *floatExponent(IRBuilderBase &B, const PowCall &P, const Plan &Pl,
@@ -141,7 +153,9 @@ Value *emitDatapath(IRBuilderBase &B, const PowCall &P, const Plan &Pl) {
     return B.CreateBitCast(R, X->getType(), "fastpow");
   }
   Value *S = Pl.ExponentIsConstant ? O.lit(Pl.Fixed)
-                                   : runtimeFixed(B, O, P.exponent(), WordTy);
+             : convertsInFloat(P, Pl)
+                 ? O.name(exponentToFixedInRange(O, P.exponent()), "fastpow.s16")
+                 : runtimeFixed(B, O, P.exponent(), WordTy);
   if (!Pl.IsDouble) {
     Value *Bits = B.CreateBitCast(X, WordTy, "fastpow.x");
     Value *R = Pl.Rung == RungId::Instruction ? emitXFastpow(B, Bits, S, Pl.Wide)

@@ -15,6 +15,7 @@
 // uses a float type Real: toReal (signed int to float, rounded to nearest),
 // fmul, minReal(a, c) (a < c ? a : c, so c for a NaN a), truncToWord (float
 // to signed int, toward zero; only ever given values in [0, 2^31)),
+// roundToWord (the same, rounded half away from zero),
 // maxReal(a, c) (a > c ? a : c), realToBits, fsubFrom(c, a), faddConst,
 // fmulConst, fsub, realAbsBelow(a, c) (|a| < c), selectReal, realIsZero, bitsAreZero (the float the bits encode is +-0), bitsToReal,
 // and litReal.
@@ -457,6 +458,21 @@ typename Ops::Word exponentToFixed(Ops &O, typename Ops::Word SBits,
   auto NonZero = O.select(O.eq(Mag, O.lit(0)), O.lit(0), O.lit(1));
   // umax(Fixed, NonZero) written with umin's dual.
   return O.select(O.ult(Fixed, NonZero), NonZero, Fixed);
+}
+
+/// exponentToFixed for an s that a guard (or a scene) keeps in [0, 256),
+/// for cores whose float unit converts with rounding: s * 2^16 is exact
+/// there, and rounding half away from zero is exponentToFixed's ties-up
+/// for s >= 0, so the two agree on every such float (tested for each).
+/// On RISC-V this is fmul and one fcvt.wu.s with rmm instead of about 20
+/// integer instructions.
+template <class Ops>
+typename Ops::Word exponentToFixedInRange(Ops &O, typename Ops::Real S) {
+  auto Rounded = O.roundToWord(O.fmulConst(S, 65536.0f));
+  // A nonzero s below 2^-17 rounds to 0; it is 1, as there. (An or, not
+  // a max: cores without a min/max instruction would branch.)
+  auto TooSmall = O.andB(O.eq(Rounded, O.lit(0)), O.notB(O.realIsZero(S)));
+  return O.bor(Rounded, O.select(TooSmall, O.lit(1), O.lit(0)));
 }
 
 /// A double exponent's register value: its float rounding's (given as

@@ -69,6 +69,7 @@ struct ScalarOps {
   static Real selectReal(Bool C, Real T, Real F) { return C ? T : F; }
   static Word realToBits(Real A) { return bitsOf(A); }
   static Word truncToWord(Real A) { return Word(int32_t(A)); }
+  static Word roundToWord(Real A) { return Word(int32_t(std::round(A))); }
   static Bool realIsZero(Real A) { return A == 0.0f; }
   static Bool bitsAreZero(Word A) { return floatOf(A) == 0.0f; }
   static Word recipBits(Word A) { return bitsOf(1.0f / floatOf(A)); }

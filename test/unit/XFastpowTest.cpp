@@ -1,5 +1,6 @@
 //===- test/unit/XFastpowTest.cpp - The instruction's encoding and bits ----===//
 
+#include "fastpow/ScalarOps.h"
 #include "fastpow/XFastpow.h"
 #include "fastpow/Rungs.h"
 #include "fastpow/fastpow.h"
@@ -54,6 +55,21 @@ TEST(XFastpow, IsThePaperRung) {
       ASSERT_EQ(fastpow_xfastpow(S < 256.f ? 0 : 1, B, Fixed), fastpow_rung_bits(Paper, B, S))
           << "x = " << X << ", s = " << S;
     }
+}
+
+// The instruction's run-time exponent on a core with a float unit: one
+// rounding conversion, equal to the integer one for every s in [0, 256).
+TEST(XFastpow, FloatConversionOverEveryFloat) {
+  ScalarOps O;
+  for (uint32_t B = 0; B < 0x43800000u; ++B) {
+    float S;
+    std::memcpy(&S, &B, sizeof S);
+    uint32_t Want = exponentToFixed(O, B, PaperCore.FixedMax);
+    if (exponentToFixedInRange(O, S) != Want)
+      FAIL() << "s = " << S << " (0x" << std::hex << B << ")";
+  }
+  // -0, which the guard's s >= 0 lets through.
+  EXPECT_EQ(exponentToFixedInRange(O, -0.0f), 0u);
 }
 
 TEST(XFastpow, NoEmulationOffRISCV) {

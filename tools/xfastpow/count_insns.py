@@ -35,7 +35,12 @@ def counted_ranges(table, render):
     """The shading function and libm's pow code (powf and its helpers)."""
     names = [render] + [n for n in table
                         if re.fullmatch(r"(__)?powf(_\w+)?|__math_(oflow|uflow|invalid|may_uflow)f|checkint", n)]
-    return [(n,) + table[n] for n in names if n in table]
+    ranges, seen = [], set()
+    for n in names:  # powf and __powf are one function: count it once.
+        if n in table and table[n] not in seen:
+            seen.add(table[n])
+            ranges.append((n,) + table[n])
+    return ranges
 
 
 def static_count(objdump, binary, name):
@@ -46,14 +51,14 @@ def static_count(objdump, binary, name):
 
 
 def dynamic_count(qemu, binary, ranges):
-    """Instructions executed inside `ranges`, from qemu's translation and
-    execution logs, and the program's own output."""
+    """Instructions executed inside each of `ranges`, from qemu's
+    translation and execution logs, and the program's own output."""
     with tempfile.TemporaryDirectory() as tmp:
         log = os.path.join(tmp, "qemu.log")
         run = subprocess.run([qemu, "-d", "in_asm,exec,nochain", "-D", log, binary],
                              check=True, capture_output=True, text=True)
         block_size = {}  # TB start pc -> guest instructions in it
-        executed = 0
+        executed = [0] * len(ranges)
         current = None
         with open(log, errors="replace") as f:
             for line in f:
@@ -73,8 +78,9 @@ def dynamic_count(qemu, binary, ranges):
                     m = re.search(r"\[[0-9a-f]+/([0-9a-f]+)/", line)
                     if m:
                         pc = int(m.group(1), 16)
-                        if any(lo <= pc < lo + size for _, lo, size in ranges):
-                            executed += block_size.get(pc, 0)
+                        for i, (_, lo, size) in enumerate(ranges):
+                            if lo <= pc < lo + size:
+                                executed[i] += block_size.get(pc, 0)
                 elif not line.strip() or line.startswith("-"):
                     current = None
     fields = dict(kv.split("=") for kv in run.stdout.split())
@@ -99,18 +105,28 @@ def main():
         table = symbols(args.nm, binary)
         render = next(n for n in table if n.endswith("_render"))
         ranges = counted_ranges(table, render)
-        executed, out = dynamic_count(args.qemu, binary, ranges)
+        counts, out = dynamic_count(args.qemu, binary, ranges)
         static = static_count(args.objdump, binary, render)
         pow_static = sum(static_count(args.objdump, binary, n) for n, _, _ in ranges[1:])
-        rows[name] = dict(static=static, pow_static=pow_static, executed=executed, **out)
+        rows[name] = dict(static=static, pow_static=pow_static, executed=sum(counts),
+                          in_pow=sum(counts[1:]), **out)
+    # Every build shades the same scene: its specular terms are the calls.
+    calls = max(r["emulated"] for r in rows.values())
 
     print("| build | static: shading function | static: libm pow code | "
-          "executed per shaded pixel | executed per pixel | Fastpow instructions | shaded pixels |")
-    print("|---|---|---|---|---|---|---|")
+          "executed per shaded pixel | of which in libm pow | per pixel | "
+          "Fastpow instructions executed | shaded pixels |")
+    print("|---|---|---|---|---|---|---|---|")
     for name, r in rows.items():
         print(f"| {name} | {r['static']} | {r['pow_static']} | "
-              f"{r['executed'] / r['shaded']:.1f} | {r['executed'] / r['pixels']:.1f} | "
-              f"{r['emulated']} | {r['shaded']} |")
+              f"{r['executed'] / r['shaded']:.1f} | {r['in_pow'] / r['shaded']:.1f} | "
+              f"{r['executed'] / r['pixels']:.1f} | {r['emulated']} | {r['shaded']} |")
+    if calls:
+        base = rows.get("libm", {}).get("executed", 0)
+        print(f"\n{calls} specular terms (pow calls) in {next(iter(rows.values()))['shaded']} "
+              "shaded pixels; instructions saved per call against libm: " +
+              ", ".join(f"{n} {(base - r['executed']) / calls:.1f}"
+                        for n, r in rows.items() if n != "libm"))
 
     if args.check:
         per = {n: r["executed"] / r["shaded"] for n, r in rows.items()}

@@ -50,15 +50,30 @@ define float @wide(float %x) {
   ret float %r
 }
 
-; A run-time exponent, a base bounded below only: guarded, converted.
+; A run-time exponent, a base bounded below only: guarded, converted by the
+; float unit (one rounding conversion, fcvt.w.s with rmm on RISC-V).
 ; REMARK: replaced 'powf' (lowering guarded-inline-xfastpow, run-time exponent converted to 8.16, max abs error 0.0197; guarded by x <= 1, 0 <= s < 256; the original call otherwise)
 ; CHECK-LABEL: define float @material(
 ; CHECK:  fastpow.fast:
-; CHECK:  %[[S:.*]] = select i1 %{{.*}}, i32 %{{.*}}, i32 %{{.*}}
+; CHECK:  %[[M:.*]] = fmul float %s, 6.553600e+04
+; CHECK:  %[[R:.*]] = call float @llvm.round.f32(float %[[M]])
+; CHECK:  %[[I:.*]] = fptosi float %[[R]] to i32
+; CHECK:  %[[S:.*]] = or i32 %[[I]], %{{.*}}
 ; CHECK:  call i32 asm ".insn r 11, 0, 0, $0, $1, $2", "=r,r,r"(i32 %{{.*}}, i32 %[[S]])
 ; CHECK:  fastpow.libcall:
 ; CHECK:  call float @powf(float %b, float %s)
-define float @material(float %x, float %s) {
+define float @material(float %x, float %s) #0 {
+  %b = call float @llvm.maxnum.f32(float %x, float 0.0)
+  %r = call float @powf(float %b, float %s)
+  ret float %r
+}
+
+; Without a float unit (soft float), the integer conversion.
+; CHECK-LABEL: define float @material_soft(
+; CHECK-NOT:  @llvm.round
+; CHECK:  %[[S:.*]] = select i1 %{{.*}}, i32 %{{.*}}, i32 %{{.*}}
+; CHECK:  call i32 asm ".insn r 11, 0, 0, $0, $1, $2", "=r,r,r"(i32 %{{.*}}, i32 %[[S]])
+define float @material_soft(float %x, float %s) {
   %b = call float @llvm.maxnum.f32(float %x, float 0.0)
   %r = call float @powf(float %b, float %s)
   ret float %r
@@ -95,6 +110,8 @@ define <4 x float> @vector(<4 x float> %x) {
 ; X86: error: fastpow: -fast-specular-isa=xfastpow (fastpow<isa=xfastpow>) is a RISC-V extension, but this module's target is 'x86_64-unknown-linux-gnu'; build for riscv64 or riscv32, or drop the option
 ; X86-NOT: error
 ; BADISA: invalid fastpow pass parameter 'xfast': unknown instruction set extension (xfastpow or none)
+
+attributes #0 = { "target-features"="+64bit,+d,+f,+m" }
 
 declare float @llvm.pow.f32(float, float)
 declare <4 x float> @llvm.pow.v4f32(<4 x float>, <4 x float>)
