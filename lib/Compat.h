@@ -17,6 +17,7 @@
 #include "llvm/IR/Module.h"
 #include "llvm/TargetParser/Triple.h"
 #include "llvm/IR/IntrinsicInst.h"
+#include "llvm/IR/DiagnosticInfo.h"
 #include "llvm/IR/IntrinsicsAMDGPU.h"
 #include "llvm/IR/IntrinsicsNVPTX.h"
 #include "llvm/Passes/PassBuilder.h"
@@ -160,6 +161,16 @@ inline llvm::Value *gpuExp2Approx(llvm::IRBuilderBase &B, bool NVPTX, llvm::Valu
   return B.CreateIntrinsic(llvm::Intrinsic::nvvm_ex2_approx, {X->getType()}, {X});
 #else
   return B.CreateIntrinsic(llvm::Intrinsic::nvvm_ex2_approx_f, {}, {X});
+#endif
+}
+
+/// A one-line error with no source location. LLVM 20 added
+/// DiagnosticInfoGeneric; before, the inline-asm kind prints the same line.
+inline void diagnoseError(llvm::LLVMContext &Ctx, const llvm::Twine &Msg) {
+#if LLVM_VERSION_MAJOR >= 20
+  Ctx.diagnose(llvm::DiagnosticInfoGeneric(Msg));
+#else
+  Ctx.diagnose(llvm::DiagnosticInfoInlineAsm(Msg));
 #endif
 }
 

@@ -21,7 +21,6 @@
 #include "llvm/Analysis/OptimizationRemarkEmitter.h"
 #include "llvm/Analysis/TargetLibraryInfo.h"
 #include "llvm/Analysis/TargetTransformInfo.h"
-#include "llvm/IR/DiagnosticInfo.h"
 #include "llvm/IR/Dominators.h"
 #include "llvm/IR/InstIterator.h"
 #include "llvm/Support/Format.h"
@@ -229,7 +228,7 @@ static void checkTarget(const Function &F, const FastpowOptions &Opts) {
   std::string Msg = "fastpow: -fast-specular-isa=xfastpow (fastpow<isa=xfastpow>) is a "
                     "RISC-V extension, but this module's target is '" +
                     T.str() + "'; build for riscv64 or riscv32, or drop the option";
-  F.getContext().diagnose(DiagnosticInfoGeneric(Twine(Msg)));
+  compat::diagnoseError(F.getContext(), Msg);
 }
 
 PreservedAnalyses FastpowPass::run(Function &F, FunctionAnalysisManager &FAM) {
