@@ -60,9 +60,10 @@ add_subdirectory(lib)
 add_subdirectory(tools)
 if(FASTPOW_BUILD_TESTS)
   add_subdirectory(test)
-  # The Fastpow unit's RTL (hw/README.md): its tests need no LLVM, so the
-  # sanitizer build leaves them to the plain ones.
-  if(NOT FASTPOW_SANITIZE)
+  # The Fastpow unit's RTL (hw/README.md): it needs no LLVM, so the test
+  # command builds it once (the sanitizer build leaves it to the plain ones).
+  option(FASTPOW_BUILD_HW "Build and test the Fastpow unit's RTL (hw/)" ON)
+  if(FASTPOW_BUILD_HW AND NOT FASTPOW_SANITIZE)
     add_subdirectory(hw)
   endif()
 endif()

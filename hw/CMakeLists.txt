@@ -61,3 +61,8 @@ target_compile_features(fastpow-rtl-tb PRIVATE cxx_std_17)
 target_compile_options(fastpow-rtl-tb PRIVATE -O2)
 add_test(NAME hw-rtl COMMAND fastpow-rtl-tb)
 set_tests_properties(hw-rtl PROPERTIES TIMEOUT 600 LABELS hw)
+# One sweep of --full in the test command: every float in [0, 1] at s = 1
+# (the product is the log itself: n = 0..125, underflow, all three 2^eta
+# segments), on the paper's unit.
+add_test(NAME hw-rtl-every-float COMMAND fastpow-rtl-tb --full-index=4 --model=paper)
+set_tests_properties(hw-rtl-every-float PROPERTIES TIMEOUT 900 LABELS hw)

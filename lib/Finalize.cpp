@@ -1,6 +1,7 @@
 //===- lib/Finalize.cpp - fastpow's last pass in the pipeline --------------===//
 
 #include "Finalize.h"
+#include "XFastpowInsn.h"
 #include "GPULibrary.h"
 #include "ColdCalls.h"
 #include "LoopChoice.h"
@@ -78,6 +79,7 @@ PreservedAnalyses FastpowFinalizePass::run(Module &M, ModuleAnalysisManager &MAM
   Changed |= defineSharedVariants(M, Variants);
   Changed |= expandColdCalls(M);
   Changed |= releaseGPULibraryPows(M);
+  Changed |= dropUnusedEmulationReference(M);
   auto &FAM = MAM.getResult<FunctionAnalysisManagerModuleProxy>(M).getManager();
   // The variants were written after the optimizer: what it would have done
   // to the sequence (and does to it inline) is done here.

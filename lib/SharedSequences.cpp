@@ -206,7 +206,9 @@ std::optional<Plan> decodePlan(StringRef Text) {
     else if (K == "chain")
       Ok = !V.getAsInteger(10, Pl.ChainN);
     else if (K == "rung")
-      Ok = !V.getAsInteger(10, N) && N < NumRungs && (Pl.Rung = RungId(N), true);
+      // Vector variants: never a target rung, whose units are scalar.
+      Ok = !V.getAsInteger(10, N) && N < NumRungs && !Rungs[N].targetOnly() &&
+           (Pl.Rung = RungId(N), true);
     else if (K == "wide")
       Ok = Bits(V, {&Pl.Wide});
     else if (K == "fused")

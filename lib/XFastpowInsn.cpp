@@ -45,6 +45,22 @@ Value *emitXFastpow(IRBuilderBase &B, Value *Bits, Value *Fixed, bool Wide) {
   return CI;
 }
 
+bool dropUnusedEmulationReference(Module &M) {
+  GlobalVariable *Reference = M.getNamedGlobal(ReferenceName);
+  if (!Reference)
+    return false;
+  for (Function &F : M)
+    for (BasicBlock &BB : F)
+      for (Instruction &I : BB)
+        if (isXFastpow(I))
+          return false;
+  removeFromUsedLists(M, [&](Constant *C) { return C == Reference; });
+  Reference->eraseFromParent();
+  if (GlobalVariable *Symbol = M.getNamedGlobal(EmulationSymbol); Symbol && Symbol->use_empty())
+    Symbol->eraseFromParent();
+  return true;
+}
+
 bool isXFastpow(const Instruction &I) {
   auto *CI = dyn_cast<CallInst>(&I);
   if (!CI || !CI->isInlineAsm())

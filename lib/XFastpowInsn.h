@@ -24,6 +24,10 @@ llvm::Value *emitXFastpow(llvm::IRBuilderBase &B, llvm::Value *Bits, llvm::Value
 /// EmulationSymbol, instead of stopping at the first instruction.
 void referenceEmulation(llvm::Module &M);
 
+/// Removes that reference where later passes deleted every instruction
+/// (fastpow-finalize); true when it did.
+bool dropUnusedEmulationReference(llvm::Module &M);
+
 /// Whether \p I is an instruction emitXFastpow made.
 bool isXFastpow(const llvm::Instruction &I);
 

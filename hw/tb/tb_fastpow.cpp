@@ -401,7 +401,13 @@ int main(int argc, char **argv) {
   double Dt = now() - T0;
 
   uint64_t Checked = R.checked();
-  const uint64_t Promised = Full ? 12ull * 0x3F800001ull * 2 + 7ull * 0x3F800001ull : 10000000ull;
+  // --full: 12 sweeps of 8.16 on both models, 7 of 16.16 on the wide one;
+  // --full-index=I: its one sweep, on each model it runs on.
+  const uint64_t Sweep = 0x3F800001ull;
+  const uint64_t SweepModels = ModelSel != "both" ? 1 : FullIndex < 12 ? 2 : 1;
+  const uint64_t Promised = FullIndex >= 0 ? Sweep * SweepModels
+                            : Full         ? 12ull * Sweep * 2 + 7ull * Sweep
+                                           : 10000000ull;
   bool Latencies = true;
   auto lat = [&](auto *H) {
     if (H && H->Checked && (H->MinLatency != Latency || H->MaxLatency != Latency))
@@ -424,7 +430,7 @@ int main(int argc, char **argv) {
               Checked / Dt / 1e6);
   bool Ok = !TotalMismatches && !TotalProtocolErrors && Latencies && Tput == 1.0 &&
             BubOut == BubIn && Checked == R.Submitted;
-  if (ModelSel == "both" && FullIndex < 0) // partial runs promise no count
+  if (ModelSel == "both" || FullIndex >= 0) // A model left out of --full promises less.
     Ok = Ok && Checked >= Promised;
   std::printf("%s\n", Ok ? "PASS" : "FAIL");
   delete R.W;

@@ -464,7 +464,7 @@ typename Ops::Word exponentToFixed(Ops &O, typename Ops::Word SBits,
 /// for cores whose float unit converts with rounding: s * 2^16 is exact
 /// there, and rounding half away from zero is exponentToFixed's ties-up
 /// for s >= 0, so the two agree on every such float (tested for each).
-/// On RISC-V this is fmul and one fcvt.wu.s with rmm instead of about 20
+/// On RISC-V this is fmul and one fcvt.w.s with rmm instead of about 20
 /// integer instructions.
 template <class Ops>
 typename Ops::Word exponentToFixedInRange(Ops &O, typename Ops::Real S) {

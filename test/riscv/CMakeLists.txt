@@ -45,7 +45,7 @@ fastpow_compile_kernel(OUTPUT ${out}/shade_xfastpow.o SOURCE ${render}/shade.c
   PREFIX xf FLAGS ${rv} ${xfastpow} DEPENDS ${render}/phong.h ${render}/scene_abi.h)
 # The reference build: the same shading with the paper rung's pow, no plugin.
 set(plain_objects)
-foreach(src shade_reference XFastpowTest needs_runtime)
+foreach(src shade_reference XFastpowTest needs_runtime early_constructor)
   add_custom_command(OUTPUT ${out}/${src}.o
     COMMAND ${FASTPOW_CLANG} ${rv} -I${CMAKE_SOURCE_DIR}/include -I${render}
             -c ${dir}/${src}.c -o ${out}/${src}.o
@@ -61,11 +61,18 @@ add_custom_command(OUTPUT ${out}/xfastpow-test
   COMMAND ${FASTPOW_CLANG} --driver-mode=g++ --target=riscv64-linux-gnu -static
           ${objects} -o ${out}/xfastpow-test
   DEPENDS ${objects} COMMENT "Linking xfastpow-test for riscv64" VERBATIM)
-add_custom_target(fastpow-xfastpow-test ALL DEPENDS ${out}/xfastpow-test ${out}/needs_runtime.o)
+add_custom_command(OUTPUT ${out}/xfastpow-early
+  COMMAND ${FASTPOW_CLANG} --driver-mode=g++ --target=riscv64-linux-gnu -static
+          ${out}/early_constructor.o ${out}/kernels_xfastpow.o ${runtime_objects} -o ${out}/xfastpow-early
+  DEPENDS ${out}/early_constructor.o ${out}/kernels_xfastpow.o ${runtime_objects}
+  COMMENT "Linking xfastpow-early for riscv64" VERBATIM)
+add_custom_target(fastpow-xfastpow-test ALL
+  DEPENDS ${out}/xfastpow-test ${out}/xfastpow-early ${out}/needs_runtime.o)
 
 add_test(NAME xfastpow-qemu COMMAND ${FASTPOW_QEMU_RISCV64} ${out}/xfastpow-test)
 set_tests_properties(xfastpow-qemu PROPERTIES
   PASS_REGULAR_EXPRESSION "xfastpow: [0-9]+ results checked against the paper rung, 0 mismatches")
+add_test(NAME xfastpow-early-constructor COMMAND ${FASTPOW_QEMU_RISCV64} ${out}/xfastpow-early)
 # xfastpow code without the runtime: the link fails, naming what is missing,
 # rather than the program stopping at its first instruction.
 add_test(NAME xfastpow-needs-runtime
@@ -73,14 +80,16 @@ add_test(NAME xfastpow-needs-runtime
 
 # Instructions per shaded pixel of the paper's scene, three ways
 # (tools/xfastpow/count_insns.py; README "The Fastpow instruction"): the
-# render loop built with libm's powf, with the software sequence (cost model
-# off, so that it is the sequence whatever the model says of this generic
-# core), and with the instruction.
+# render loop built with libm's powf, with the software sequence (the
+# default rung, fmul; cost model off, so that it is the sequence whatever
+# the model says of this generic core), with the paper rung in software
+# (whose image the instruction's must equal), and with the instruction.
 set(count_flags_libm "")
 set(count_flags_software -mllvm -fast-specular -mllvm -fast-specular-cost-model=false)
+set(count_flags_paper ${count_flags_software} -mllvm -fast-specular-variant=paper)
 set(count_flags_xfastpow ${xfastpow})
 set(count_binaries)
-foreach(build libm software xfastpow)
+foreach(build libm software paper xfastpow)
   fastpow_compile_kernel(OUTPUT ${out}/shade_count_${build}.o SOURCE ${render}/shade.c
     PREFIX count_${build} FLAGS ${rv} ${count_flags_${build}}
     DEPENDS ${render}/phong.h ${render}/scene_abi.h)
@@ -100,4 +109,5 @@ find_program(FASTPOW_NM NAMES llvm-nm PATHS ${LLVM_TOOLS_BINARY_DIR} NO_DEFAULT_
 add_test(NAME xfastpow-counts
   COMMAND python3 ${CMAKE_SOURCE_DIR}/tools/xfastpow/count_insns.py --check
           --qemu ${FASTPOW_QEMU_RISCV64} --objdump ${FASTPOW_OBJDUMP} --nm ${FASTPOW_NM}
-          libm=${out}/count-libm software=${out}/count-software xfastpow=${out}/count-xfastpow)
+          libm=${out}/count-libm software=${out}/count-software paper=${out}/count-paper
+          xfastpow=${out}/count-xfastpow)

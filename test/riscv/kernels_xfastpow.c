@@ -20,7 +20,7 @@ void KERNEL(row_raw)(float *restrict out, const float *restrict in, int n) {
   for (int i = 0; i < n; ++i)
     out[i] = powf(in[i], 6.35f);
 }
-/* A run-time exponent per element: converted to 8.16 in software. */
+/* A run-time exponent per element: converted to 8.16 by the float unit. */
 void KERNEL(row_per_element)(float *restrict out, const float *restrict in,
                              const float *restrict s, int n) {
   for (int i = 0; i < n; ++i)

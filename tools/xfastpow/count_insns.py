@@ -2,14 +2,15 @@
 """Instructions per shaded pixel of the paper's scene, three ways.
 
 Runs each riscv64 build of test/riscv/count_shading.c (libm's powf, the
-software sequence, the Fastpow instruction) under qemu-riscv64 with
+software sequence, optionally the paper rung in software, the Fastpow
+instruction) under qemu-riscv64 with
 `-d in_asm,exec,nochain` and counts the guest instructions executed in the
 shading function (render, with fp_shade_pixel inlined) and in libm's pow
 code it calls. The trap-and-emulate handler is not counted: it stands in
 for the unit, and the instruction counts as one. Also counts them
 statically, from the disassembly. Standard library only.
 
-  count_insns.py --qemu Q --objdump D --nm N libm=BIN software=BIN xfastpow=BIN
+  count_insns.py --qemu Q --objdump D --nm N libm=BIN software=BIN [paper=BIN] xfastpow=BIN
 """
 import argparse
 import os
@@ -93,9 +94,10 @@ def main():
     ap.add_argument("--objdump", default="llvm-objdump")
     ap.add_argument("--nm", default="llvm-nm")
     ap.add_argument("--check", action="store_true",
-                    help="fail unless instruction < software < libm per pixel, "
-                         "one instruction per lit pixel, and identical images for "
-                         "the instruction and the paper rung's software")
+                    help="fail unless xfastpow < software < libm per shaded pixel, "
+                         "xfastpow executes at most one instruction per shaded pixel "
+                         "and no other build any, and xfastpow's image is the paper "
+                         "build's (the paper rung in software) byte for byte")
     ap.add_argument("builds", nargs="+", help="NAME=BINARY (libm, software, xfastpow)")
     args = ap.parse_args()
 
@@ -138,6 +140,8 @@ def main():
             failures.append(f"expected one instruction per lit pixel at most: {x}")
         if any(r["emulated"] for n, r in rows.items() if n != "xfastpow"):
             failures.append("a build without the option executed the instruction")
+        if "paper" in rows and rows["paper"]["checksum"] != x["checksum"]:
+            failures.append("the instruction's image differs from the paper rung's in software")
         for f in failures:
             print("FAIL:", f, file=sys.stderr)
         return 1 if failures else 0

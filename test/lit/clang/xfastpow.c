@@ -22,7 +22,7 @@ float powf(float, float);
 // CHECK-NEXT:  .insn r 11, 0, 0, [[R:a[0-9]]], [[X]], [[S]]
 // CHECK-NOT:   call powf
 // CHECK:       ret
-// ENCODING:    {{[0-9a-f]+}}70b {{ *}}<unknown>
+// ENCODING:    {{[0-9a-f]{6}[08]b}} {{ *}}<unknown>
 // SOFT-LABEL:  shade:
 // SOFT-NOT:    .insn
 // SOFT-NOT:    call powf
