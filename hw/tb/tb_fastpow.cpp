@@ -334,7 +334,9 @@ int main(int argc, char **argv) {
 
     Tp = now();
     B0 = R.checked();
-    const uint32_t Bases[] = {0x3F000000u, 0x3F7FFFFFu, 0x00000001u, 0x00000000u};
+    // 0.5, 1 - 2^-24 (the log is its last ulp: only large s move it), 0.9
+    // (the middle segment) and a subnormal (its renormalized log).
+    const uint32_t Bases[] = {0x3F000000u, 0x3F7FFFFFu, 0x3F666666u, 0x00000001u};
     for (uint32_t X : Bases) {
       if (X == 0x3F000000u && R.W && R.P) { // split the two units over bases
         for (uint32_t S = 0; S < (1u << 24); ++S) R.W->push(X, S, false), ++R.Submitted;
@@ -351,7 +353,7 @@ int main(int argc, char **argv) {
       }
       ++Alt;
     }
-    phase("every 24-bit s for x = 0.5, 0x3F7FFFFF, 2^-149, 0", Tp, B0);
+    phase("every 24-bit s for x = 0.5, 0x3F7FFFFF, 0.9, 2^-149", Tp, B0);
 
     Tp = now();
     B0 = R.checked();
