@@ -10,3 +10,29 @@ cmake -S "$src/test/install" -B "$work/build" -G Ninja -DCMAKE_PREFIX_PATH="$wor
   -DCMAKE_C_COMPILER="$cc" -DCMAKE_CXX_COMPILER="$cxx" > "$work.configure.log" 2>&1 || { cat "$work.configure.log"; exit 1; }
 cmake --build "$work/build" > "$work.build.log" 2>&1 || { cat "$work.build.log"; exit 1; }
 "$work/build/shade"
+
+# The older kind of project, with only the C++ compiler set (the C one is
+# CMake's default, gcc here), built with Unix Makefiles; then the installed
+# plugin is touched, and the next build must compile the sources again.
+cmake -S "$src/test/install/legacy" -B "$work/legacy" -G "Unix Makefiles" \
+  -DCMAKE_PREFIX_PATH="$work/prefix" -DCMAKE_CXX_COMPILER="$cxx" > "$work.legacy.configure.log" 2>&1 ||
+  { cat "$work.legacy.configure.log"; exit 1; }
+cmake --build "$work/legacy" > "$work.legacy.build.log" 2>&1 || { cat "$work.legacy.build.log"; exit 1; }
+"$work/legacy/shade_cxx"
+plugin=$(find "$work/prefix" -name libFastpow.so)
+for build in "$work/build" "$work/legacy"; do
+  cmake --build "$build" > "$work.rebuild.log" 2>&1 || { cat "$work.rebuild.log"; exit 1; }
+  if grep -q "Building" "$work.rebuild.log"; then
+    echo "an unchanged build compiled again:"; cat "$work.rebuild.log"; exit 1
+  fi
+done
+# A new plugin, as an upgrade installs it (dated ahead: a file system's
+# timestamps may count whole seconds).
+touch -d "@$(($(date +%s) + 5))" "$plugin"
+for build in "$work/build" "$work/legacy"; do
+  cmake --build "$build" > "$work.rebuild.log" 2>&1 || { cat "$work.rebuild.log"; exit 1; }
+  if ! grep -q "Building.*/shade\.c" "$work.rebuild.log"; then
+    echo "a new plugin did not recompile the shading in $build:"; cat "$work.rebuild.log"; exit 1
+  fi
+done
+echo "install example: both projects recompile when the plugin changes"
