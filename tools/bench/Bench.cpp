@@ -1,7 +1,7 @@
 //===- tools/bench/Bench.cpp - Every shading row, with and without fastpow ===//
 //
 // Times each loop of rows.c as compiled plainly (libm), with -fast-specular
-// (fast) and with -fast-specular-policy=total (total), under six flag sets,
+// (fast) and with -fast-specular-policy=total (total), under every flag set,
 // in one run, and prints every row's speed-up over the plain build of the
 // same flags: libm time / fast time, from the medians of repetitions.
 //
@@ -44,10 +44,11 @@ extern "C" {
   void P##_integer(float *, const float *, int);                               \
   void P##_unknown(float *, const float *, int);                               \
   void P##_ray_tracer(float *, const hit *, int);                              \
-  void P##_cxx_hits(float *, const Hit *, int);
+  void P##_cxx_hits(float *, const Hit *, int);                                \
+  void P##_cxx_trace(float *, const Vec3 *, int);
 #define FLAGSETS(X, B)                                                         \
   X(B##_O3) X(B##_O3_novec) X(B##_native) X(B##_native_novec) X(B##_fastmath)  \
-  X(B##_fastmath_novec) X(B##_Os)
+  X(B##_fastmath_novec) X(B##_O3_fastmath) X(B##_Os)
 FLAGSETS(ROWS, libm)
 FLAGSETS(ROWS, fast)
 FLAGSETS(ROWS, total)
@@ -66,15 +67,17 @@ struct Build {
   void (*Unknown)(float *, const float *, int);
   void (*RayTracer)(float *, const hit *, int);
   void (*CxxHits)(float *, const Hit *, int);
+  void (*CxxTrace)(float *, const Vec3 *, int);
 };
 #define BUILD(P)                                                               \
   Build{P##_clamped, P##_invariant, P##_below_only, P##_per_element,           \
-        P##_integer, P##_unknown, P##_ray_tracer, P##_cxx_hits},
+        P##_integer, P##_unknown, P##_ray_tracer, P##_cxx_hits, P##_cxx_trace},
 
 const char *const FlagSets[] = {"-O3", "-O3 novec", "-O3 -march=native",
                                 "-O3 -march=native novec",
                                 "-O3 -march=native -ffast-math",
-                                "-O3 -march=native -ffast-math novec", "-Os"};
+                                "-O3 -march=native -ffast-math novec", "-O3 -ffast-math",
+                                "-Os"};
 const Build LibmBuilds[] = {FLAGSETS(BUILD, libm)};
 const Build FastBuilds[] = {FLAGSETS(BUILD, fast)};
 const Build TotalBuilds[] = {FLAGSETS(BUILD, total)};
@@ -84,12 +87,18 @@ struct Inputs {
   std::vector<int> Mat;
   std::vector<hit> Hits;
   std::vector<Hit> CxxHits;
+  std::vector<Vec3> Rays; // Camera rays over the recursive tracer's scene.
   const float Shininess[8] = {6.35f, 10.5f, 23.7f, 47.3f, 60.0f, 128.0f, 200.5f, 1425.0f};
   const material Materials[4] = {{0.6f, 0.4f, 10.5f}, {0.5f, 0.5f, 47.3f},
                                  {0.3f, 0.7f, 255.9f}, {0.1f, 0.9f, 1425.0f}};
   const Material CxxMaterials[4] = {{0.6f, 0.4f, 10.5f}, {0.5f, 0.5f, 47.3f},
                                     {0.3f, 0.7f, 255.9f}, {0.1f, 0.9f, 1425.0f}};
-  Inputs() : Unit(N), Mixed(N), Out(N), Mat(N), Hits(N), CxxHits(N) {
+  Inputs() : Unit(N), Mixed(N), Out(N), Mat(N), Hits(N), CxxHits(N), Rays(N) {
+    for (int I = 0; I < N; ++I) { // A 64 x 64 image plane at z = -1.
+      Vec3 D{(I % 64 - 31.5f) / 32.f, (31.5f - I / 64) / 32.f, -1.f};
+      float Len = std::sqrt(D.X * D.X + D.Y * D.Y + D.Z * D.Z);
+      Rays[I] = {D.X / Len, D.Y / Len, D.Z / Len};
+    }
     std::mt19937 Rng(1);
     std::uniform_real_distribution<float> U(0.0f, 1.0f), M(-0.2f, 1.2f), D(-0.3f, 1.0f);
     for (int I = 0; I < N; ++I) {
@@ -138,6 +147,9 @@ const Row Rows[] = {
      [](const Build &B, Inputs &I) { B.RayTracer(I.Out.data(), I.Hits.data(), N); }},
     {"cxx_hits", "C++: std::pow(std::max(0.f, dot(n, h)), material exponent), one hit at a time",
      [](const Build &B, Inputs &I) { B.CxxHits(I.Out.data(), I.CxxHits.data(), N); }},
+    {"cxx_trace", "C++: a recursive ray tracer, std::pow(std::max(0.f, dot(n, h)), material "
+                  "exponent) in the hit shader, one camera ray per element",
+     [](const Build &B, Inputs &I) { B.CxxTrace(I.Out.data(), I.Rays.data(), N); }},
 };
 
 std::string benchName(const Row &R, int Set, const char *Build) {
