@@ -58,8 +58,7 @@ std::string loweringName(const Plan &Pl) {
   }
   if (Pl.IsDouble)
     return Pl.guarded() ? "guarded-inline-integer-double" : "inline-integer-double";
-  bool Insn = Pl.Rung == RungId::Instruction;
-  StringRef Name = Insn                         ? (Pl.Wide ? "xfastpow-wide" : "xfastpow")
+  StringRef Name = Pl.usesInstruction()                         ? (Pl.Wide ? "xfastpow-wide" : "xfastpow")
                    : Pl.Wide                  ? "integer-wide"
                    : Pl.Rung == RungId::Paper ? "integer"
                                               : Pl.row().Name;
@@ -119,7 +118,7 @@ SmallVector<StringRef, 8> leftOut(const Plan &Pl) {
     Pieces.push_back("range guard");
   if (Pl.ExponentIsConstant && Pl.fixedPoint())
     Pieces.push_back("exponent conversion");
-  if (Pl.Rung == RungId::Instruction && !Pl.IsDouble)
+  if (Pl.usesInstruction())
     return Pieces; // The unit handles every case itself.
   if (!F.BaseMayBeSubnormal)
     Pieces.push_back("subnormal renormalization");

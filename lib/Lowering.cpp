@@ -88,12 +88,11 @@ Value *runtimeFixed(IRBuilderBase &B, IRBuilderOps &O, Value *S, Type *WordTy) {
 /// float unit, which a RISC-V core with F (or Zfinx) has: the guard (or the
 /// scene) keeps s in [0, 256), where that equals the integer conversion.
 bool convertsInFloat(const PowCall &P, const Plan &Pl) {
-  if (Pl.Rung != RungId::Instruction || Pl.IsDouble ||
-      !P.exponent()->getType()->isFloatTy())
+  if (!Pl.usesInstruction() || !P.exponent()->getType()->isFloatTy())
     return false;
-  StringRef Features =
-      P.Call->getFunction()->getFnAttribute("target-features").getValueAsString();
-  return Features.contains("+f,") || Features.ends_with("+f") || Features.contains("+zfinx");
+  SmallVector<StringRef, 64> Features;
+  P.Call->getFunction()->getFnAttribute("target-features").getValueAsString().split(Features, ',');
+  return is_contained(Features, "+f") || is_contained(Features, "+zfinx");
 }
 
 /// The fmul core's exponent: s itself, as float lanes shaped like \p FloatTy
@@ -158,7 +157,7 @@ Value *emitDatapath(IRBuilderBase &B, const PowCall &P, const Plan &Pl) {
                  : runtimeFixed(B, O, P.exponent(), WordTy);
   if (!Pl.IsDouble) {
     Value *Bits = B.CreateBitCast(X, WordTy, "fastpow.x");
-    Value *R = Pl.Rung == RungId::Instruction ? emitXFastpow(B, Bits, S, Pl.Wide)
+    Value *R = Pl.usesInstruction() ? emitXFastpow(B, Bits, S, Pl.Wide)
                                               : fastpowBits(O, Bits, S, Pl.Facts, Pl.core());
     return B.CreateBitCast(R, X->getType(), "fastpow");
   }
@@ -370,7 +369,7 @@ void lowerPow(const PowCall &P, const Plan &Pl, bool InLoop) {
       CI->getContext(), InstSimplifyFolder(CI->getDataLayout()),
       IRBuilderCallbackInserter([&](Instruction *I) { Emitted.push_back(I); }));
   B.SetInsertPoint(CI); // Every emitted instruction takes the call's location.
-  if (Pl.How == Strategy::Datapath && !Pl.IsDouble && Pl.Rung == RungId::Instruction)
+  if (Pl.usesInstruction())
     referenceEmulation(*CI->getModule());
   auto DeleteUnused = compat::scopeExit([&] {
     for (Instruction *I : reverse(Emitted)) {

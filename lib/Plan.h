@@ -76,6 +76,10 @@ struct Plan {
   /// (SharedSequences.h): the guard and the sequence out of line.
   bool Shared = false;
 
+  /// A float call lowered to the Fastpow instruction (xfastpow rung).
+  bool usesInstruction() const {
+    return How == Strategy::Datapath && !IsDouble && Rung == RungId::Instruction;
+  }
   /// The fixed-point core (the paper's rung, the instruction's exponent
   /// register and double calls).
   const Core &core() const { return Wide ? WideCore : PaperCore; }

@@ -27,11 +27,17 @@ void referenceEmulation(Module &M) {
   appendToCompilerUsed(M, {Reference});
 }
 
-/// `.insn r opcode, funct3, funct7, rd, rs1, rs2`.
-static std::string asmText(bool Wide) {
-  return formatv(".insn r {0}, {1}, {2}, $0, $1, $2", xfastpow::Opcode,
-                 Wide ? xfastpow::Funct3Wide : xfastpow::Funct3Paper, xfastpow::Funct7)
-      .str();
+/// `.insn r opcode, funct3, funct7, rd, rs1, rs2`, formatted once: the
+/// cost model asks isXFastpow of every instruction it costs.
+static const std::string &asmText(bool Wide) {
+  auto Text = [](uint32_t Funct3) {
+    return formatv(".insn r {0}, {1}, {2}, $0, $1, $2", xfastpow::Opcode, Funct3,
+                   xfastpow::Funct7)
+        .str();
+  };
+  static const std::string Paper = Text(xfastpow::Funct3Paper),
+                           Wide16 = Text(xfastpow::Funct3Wide);
+  return Wide ? Wide16 : Paper;
 }
 
 Value *emitXFastpow(IRBuilderBase &B, Value *Bits, Value *Fixed, bool Wide) {

@@ -375,29 +375,25 @@ int main(int argc, char **argv) {
     }
     phase("random 32-bit x and s (out of domain), both modes", Tp, B0);
   } else {
+    // One sweep of every x in [0, 1] per listed exponent; --full-index
+    // counts the 8.16 list, then the 16.16 one.
     int Index = 0;
-    for (uint32_t S : Full816) {
+    auto Sweep = [&](uint32_t S, bool Wide) {
       if (FullIndex >= 0 && Index++ != FullIndex)
-        continue;
+        return;
       Tp = now();
       B0 = R.checked();
       for (uint64_t X = 0; X <= OneBits; ++X)
-        R.in816(uint32_t(X), S);
+        Wide ? R.in1616(uint32_t(X), S) : R.in816(uint32_t(X), S);
       char Buf[64];
-      std::snprintf(Buf, sizeof Buf, "every x in [0,1], 8.16 s=0x%06" PRIX32, S);
+      std::snprintf(Buf, sizeof Buf, Wide ? "every x in [0,1], 16.16 s=0x%08" PRIX32
+                                          : "every x in [0,1], 8.16 s=0x%06" PRIX32, S);
       phase(Buf, Tp, B0);
-    }
-    for (uint32_t S : Full1616) {
-      if (FullIndex >= 0 && Index++ != FullIndex)
-        continue;
-      Tp = now();
-      B0 = R.checked();
-      for (uint64_t X = 0; X <= OneBits; ++X)
-        R.in1616(uint32_t(X), S);
-      char Buf[64];
-      std::snprintf(Buf, sizeof Buf, "every x in [0,1], 16.16 s=0x%08" PRIX32, S);
-      phase(Buf, Tp, B0);
-    }
+    };
+    for (uint32_t S : Full816)
+      Sweep(S, false);
+    for (uint32_t S : Full1616)
+      Sweep(S, true);
   }
   R.drain();
   double Dt = now() - T0;
