@@ -50,6 +50,14 @@ if(FASTPOW_SANITIZE)
   set(FASTPOW_TOOL_ENV LD_PRELOAD=${FASTPOW_ASAN_RUNTIME} ASAN_OPTIONS=detect_leaks=0)
 endif()
 
+# Every lli run of the tests loads the conversions lli's process may lack
+# (test/support/lli_helpers.ll), so that what it JITs for the host CPU links
+# on every CPU. FASTPOW_LLI_FLAGS adds arguments to each run: to check the
+# tests as on another CPU, -mattr=-avx512f,-avx2 (lli keeps the host's
+# features whatever -mcpu says).
+set(FASTPOW_LLI_HELPERS ${CMAKE_SOURCE_DIR}/test/support/lli_helpers.ll)
+set(FASTPOW_LLI_FLAGS "" CACHE STRING "Arguments for every lli run of the tests (a list)")
+
 include_directories(${CMAKE_SOURCE_DIR}/include)
 
 if(FASTPOW_BUILD_TESTS)

@@ -22,6 +22,7 @@ under lli on crossed special and random inputs. The oracle, per input:
     acceptable), where a result within the bound of the baseline's counts.
 
 usage: fastpow_fuzz.py --bindir DIR --plugin LIB [--modules N] [--seed S]
+                       [--lli-arg=ARG ...]
 """
 import argparse
 import math
@@ -358,7 +359,7 @@ def run(cmd, **kw):
 
 
 def results(lli, path):
-    r = run([lli, path])
+    r = run(lli + [path])
     if r.returncode != 0:
         raise RuntimeError(f"lli failed on {path}: {r.stderr[:500]}")
     out = {}
@@ -448,8 +449,16 @@ def main():
     ap.add_argument("--random-inputs", type=int, default=150)
     ap.add_argument("--only", type=int, help="run only this module (to reproduce one)")
     ap.add_argument("--keep", help="write the modules into this folder")
+    ap.add_argument("--lli-helpers", default=os.path.join(os.path.dirname(os.path.abspath(__file__)),
+                                                          "..", "support", "lli_helpers.ll"),
+                    help="conversions lli's process may lack (default: test/support/lli_helpers.ll)")
+    ap.add_argument("--lli-arg", action="append", default=[],
+                    help="an argument for every lli run (-mattr=-avx512f, say)")
     args = ap.parse_args()
-    opt, lli = os.path.join(args.bindir, "opt"), os.path.join(args.bindir, "lli")
+    opt = os.path.join(args.bindir, "opt")
+    # The same JIT on every CPU: the conversion helpers a CPU without the
+    # instruction calls (bfloat without AVX512-BF16), and any pinning given.
+    lli = [os.path.join(args.bindir, "lli"), f"-extra-module={args.lli_helpers}"] + args.lli_arg
     rng = random.Random(args.seed)
     xs = SPECIAL_BASES + [rng.random() for _ in range(args.random_inputs)]
     xs += [flt(rng.getrandbits(32)) for _ in range(args.random_inputs // 3)]

@@ -21,6 +21,8 @@ config.substitutions.append(
 config.substitutions.append(
     ("%clang-fastpow", f"clang {config.clang_plugin_flags}"))
 config.substitutions.append(("%plugin", config.plugin))
+# lli as on every CPU (CMakeLists.txt: FASTPOW_LLI_FLAGS).
+config.substitutions.append(("%lli", config.lli))
 config.substitutions.append(("%fastpow-include", config.fastpow_include))
 config.available_features.add(f"llvm{config.llvm_major}")
 import platform

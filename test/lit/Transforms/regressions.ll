@@ -1,7 +1,7 @@
 ; Cases a review found unsound, run through lli: each must give pow's value
 ; (within the bound) or exactly libm's.
-; RUN: %fastpow-opt -passes=fastpow -S %s | lli | FileCheck %s
-; RUN: %fastpow-opt -passes='fastpow<policy=total>' -S %s | lli | FileCheck %s --check-prefix=TOTAL
+; RUN: %fastpow-opt -passes=fastpow -S %s | %lli | FileCheck %s
+; RUN: %fastpow-opt -passes='fastpow<policy=total>' -S %s | %lli | FileCheck %s --check-prefix=TOTAL
 ; RUN: %fastpow-opt -passes=fastpow -S %s | FileCheck %s --check-prefix=IR
 ; REQUIRES: x86_64
 
