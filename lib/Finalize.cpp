@@ -15,7 +15,9 @@
 #include "llvm/IR/Module.h"
 #include "llvm/Transforms/InstCombine/InstCombine.h"
 #include "llvm/Transforms/Scalar/EarlyCSE.h"
+#include "llvm/Transforms/Scalar/LICM.h"
 #include "llvm/Transforms/Scalar/LoopUnrollPass.h"
+#include "llvm/Transforms/Scalar/LoopPassManager.h"
 #include "llvm/Transforms/Scalar/SimplifyCFG.h"
 
 using namespace llvm;
@@ -91,6 +93,22 @@ PreservedAnalyses FastpowFinalizePass::run(Module &M, ModuleAnalysisManager &MAM
     FAM.invalidate(*V, PreservedAnalyses::none());
     Tidy.run(*V, FAM);
   }
+  // Inlined into their loops, what the pipeline's LICM did to the inline
+  // form (the exponent's splat and conversion out of the loop) is done here.
+  SmallVector<Function *, 8> Callers;
+  if (inlineSharedVariants(Variants, MaxInlinedSites, Callers)) {
+    Changed = true;
+    FunctionPassManager Hoist;
+    Hoist.addPass(InstCombinePass());
+    Hoist.addPass(createFunctionToLoopPassAdaptor(LICMPass(LICMOptions()),
+                                                  /*UseMemorySSA=*/true));
+    Hoist.addPass(SimplifyCFGPass());
+    for (Function *F : Callers) {
+      FAM.invalidate(*F, PreservedAnalyses::none());
+      Hoist.run(*F, FAM);
+    }
+  }
+  Variants.clear(); // Those inlined are gone.
   // A loop whose call went back is what the pipeline's unroller saw with
   // the sequence in it, too big to unroll; with the call it would have been
   // (a plain build's runtime unrolling): that is done here, in module order.

@@ -2,6 +2,8 @@
 //
 // At the optimizer's end, after the vectorizer and the last InstCombine:
 //  - expands the guards' widened cold calls (ColdCalls.h);
+//  - writes the shared sequences' vector variants, and inlines them where
+//    the module has few (SharedSequences.h);
 //  - keeps the emitted sequence branch-free in scalar loops. x86's
 //    cmov-to-branch conversion turns the segment maxima and the underflow
 //    select into branches, which mispredict on shading data (the segment of
@@ -13,6 +15,8 @@
 
 #ifndef FASTPOW_FINALIZE_H
 #define FASTPOW_FINALIZE_H
+
+#include "SharedSequences.h"
 
 #include "llvm/IR/PassManager.h"
 
@@ -30,13 +34,18 @@ public:
   /// \p UnrollLevel: the pipeline's speed-up level (2 or 3; 0 in opt's
   /// own pipelines): a loop whose call was put back is unrolled as the
   /// pipeline would have unrolled it with the call (LoopChoice.h).
-  explicit FastpowFinalizePass(unsigned UnrollLevel = 0) : UnrollLevel(UnrollLevel) {}
+  /// \p MaxInlinedSites: shared vector variants are inlined into modules
+  /// with at most this many calls of them (SharedSequences.h).
+  explicit FastpowFinalizePass(unsigned UnrollLevel = 0,
+                               unsigned MaxInlinedSites = DefaultMaxInlinedSites)
+      : UnrollLevel(UnrollLevel), MaxInlinedSites(MaxInlinedSites) {}
   llvm::PreservedAnalyses run(llvm::Module &M, llvm::ModuleAnalysisManager &MAM);
   // Wrappers and variant declarations must never reach code generation.
   static bool isRequired() { return true; }
 
 private:
   unsigned UnrollLevel;
+  unsigned MaxInlinedSites;
 };
 
 } // namespace fastpow

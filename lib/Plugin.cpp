@@ -141,6 +141,11 @@ struct CommandLine {
       cl::desc("Also compute double pow in single precision (without this, "
                "only double calls with the afn flag are)")};
 
+  cl::opt<unsigned> InlineSites{
+      "fast-specular-inline-sites", cl::init(DefaultMaxInlinedSites), cl::Hidden,
+      cl::desc("Inline the shared sequences' vector variants into their loops "
+               "where a module has at most N calls of them (0: always shared)")};
+
   cl::opt<unsigned> MaxChain{
       "fast-specular-max-chain", cl::init(DefaultMaxChainMultiplies),
       cl::desc("Longest multiply chain used for an integer exponent")};
@@ -247,7 +252,7 @@ static void registerCallbacks(PassBuilder &PB) {
         else if (Name == "fastpow-hold-gpu-library")
           MPM.addPass(FastpowHoldGPULibraryPass());
         else if (Name == "fastpow-finalize")
-          MPM.addPass(FastpowFinalizePass());
+          MPM.addPass(FastpowFinalizePass(0, commandLine()->InlineSites));
         else
           return false;
         return true;
@@ -268,7 +273,7 @@ static void registerCallbacks(PassBuilder &PB) {
         MPM.addPass(FastpowWidenColdPass());
       });
   compat::registerOptimizerLast(PB, [](ModulePassManager &MPM, OptimizationLevel Level) {
-    MPM.addPass(FastpowFinalizePass(Level.getSpeedupLevel()));
+    MPM.addPass(FastpowFinalizePass(Level.getSpeedupLevel(), commandLine()->InlineSites));
   });
 }
 

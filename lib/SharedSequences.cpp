@@ -4,6 +4,7 @@
 #include "Lowering.h"
 #include "VectorVariants.h"
 
+#include "llvm/ADT/SmallPtrSet.h"
 #include "llvm/ADT/SmallString.h"
 #include "llvm/ADT/SmallVector.h"
 #include "llvm/ADT/StringExtras.h"
@@ -16,6 +17,7 @@
 #include "llvm/Support/raw_ostream.h"
 #include "llvm/Support/xxhash.h"
 #include "llvm/Transforms/Utils/BasicBlockUtils.h"
+#include "llvm/Transforms/Utils/Cloning.h"
 #include "llvm/Transforms/Utils/ModuleUtils.h"
 
 #include <initializer_list>
@@ -305,6 +307,34 @@ bool defineSharedVariants(Module &M, SmallVectorImpl<Function *> &Defined) {
     if (F.getName().starts_with("fastpow.seq.") && !F.isDeclaration())
       F.setMemoryEffects(MemoryEffects::unknown());
   return Changed;
+}
+
+bool inlineSharedVariants(ArrayRef<Function *> Defined, unsigned MaxSites,
+                          SmallVectorImpl<Function *> &Callers) {
+  SmallVector<CallBase *, 16> Sites;
+  for (Function *V : Defined)
+    for (User *U : V->users()) {
+      auto *CB = dyn_cast<CallBase>(U);
+      if (!CB || CB->getCalledFunction() != V)
+        return false; // Its address taken: left as it is.
+      if (!CB->getFunction()->hasOptSize())
+        Sites.push_back(CB);
+    }
+  if (Sites.empty() || Sites.size() > MaxSites)
+    return false;
+  SmallPtrSet<Function *, 8> Seen;
+  for (CallBase *CB : Sites) {
+    Function *Caller = CB->getFunction();
+    InlineFunctionInfo IFI;
+    if (!InlineFunction(*CB, IFI).isSuccess())
+      continue;
+    if (Seen.insert(Caller).second)
+      Callers.push_back(Caller);
+  }
+  for (Function *V : Defined)
+    if (V->use_empty())
+      V->eraseFromParent();
+  return !Callers.empty();
 }
 
 } // namespace fastpow

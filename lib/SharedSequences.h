@@ -9,7 +9,14 @@
 // widens: the loop holds one call a vector, the remainder one scalar call.
 // fastpow-finalize writes each variant the vectorizer used (the vector
 // sequence, and for a guard, libm on the failing lanes only, one loop over
-// their bits). The call's overhead hides behind the sequence's throughput.
+// their bits).
+//
+// A call a vector costs little at 16 lanes, but at 8 (AVX2) the variant
+// reloads its constants on every call: 10 to 20% of the loop. So where a
+// module has few vector call sites, finalize inlines the variants into
+// their loops, which is the inline form's code with the sequence written
+// once; where it has many, or the caller is optimized for size, they stay
+// shared, which keeps compile time and code size those of a vector libm.
 //
 //===----------------------------------------------------------------------===//
 
@@ -25,6 +32,7 @@
 #include <string>
 
 namespace llvm {
+class CallBase;
 class Function;
 class IRBuilderBase;
 class Module;
@@ -46,6 +54,16 @@ llvm::Value *emitSharedSequence(llvm::IRBuilderBase &B, const PowCall &P, const 
 /// anything changed.
 bool defineSharedVariants(llvm::Module &M,
                           llvm::SmallVectorImpl<llvm::Function *> &Defined);
+
+/// The most vector call sites of shared variants a module may have for
+/// them to be inlined (-fast-specular-inline-sites).
+constexpr unsigned DefaultMaxInlinedSites = 64;
+
+/// Inlines every call of the vector variants \p Defined if the module has at
+/// most \p MaxSites of them in functions not optimized for size; the callers
+/// changed go to \p Callers. True if anything changed.
+bool inlineSharedVariants(llvm::ArrayRef<llvm::Function *> Defined, unsigned MaxSites,
+                          llvm::SmallVectorImpl<llvm::Function *> &Callers);
 
 } // namespace fastpow
 

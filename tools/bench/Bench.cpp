@@ -46,12 +46,18 @@ extern "C" {
   void P##_ray_tracer(float *, const hit *, int);                              \
   void P##_cxx_hits(float *, const Hit *, int);                                \
   void P##_cxx_trace(float *, const Vec3 *, int);
+#ifdef FASTPOW_BENCH_V3
+#define FLAGSET_V3(X, B) X(B##_v3)
+#else
+#define FLAGSET_V3(X, B)
+#endif
 #define FLAGSETS(X, B)                                                         \
   X(B##_O3) X(B##_O3_novec) X(B##_native) X(B##_native_novec) X(B##_fastmath)  \
-  X(B##_fastmath_novec) X(B##_O3_fastmath) X(B##_Os)
+  X(B##_fastmath_novec) X(B##_O3_fastmath) X(B##_Os) FLAGSET_V3(X, B)
 FLAGSETS(ROWS, libm)
 FLAGSETS(ROWS, fast)
 FLAGSETS(ROWS, total)
+FLAGSETS(ROWS, inline)
 }
 
 namespace {
@@ -77,10 +83,29 @@ const char *const FlagSets[] = {"-O3", "-O3 novec", "-O3 -march=native",
                                 "-O3 -march=native novec",
                                 "-O3 -march=native -ffast-math",
                                 "-O3 -march=native -ffast-math novec", "-O3 -ffast-math",
-                                "-Os"};
+                                "-Os",
+#ifdef FASTPOW_BENCH_V3
+                                "-O3 -march=x86-64-v3",
+#endif
+};
 const Build LibmBuilds[] = {FLAGSETS(BUILD, libm)};
 const Build FastBuilds[] = {FLAGSETS(BUILD, fast)};
 const Build TotalBuilds[] = {FLAGSETS(BUILD, total)};
+const Build InlineBuilds[] = {FLAGSETS(BUILD, inline)};
+static_assert(std::size(FlagSets) == std::size(LibmBuilds), "a name for every flag set");
+
+/// Whether this CPU runs the code of flag set \p Set (x86-64-v3's needs
+/// AVX2, FMA, BMI2, F16C and MOVBE).
+bool runsHere(int Set) {
+#ifdef FASTPOW_BENCH_V3
+  if (std::string(FlagSets[Set]).find("x86-64-v3") != std::string::npos)
+    return __builtin_cpu_supports("avx2") && __builtin_cpu_supports("fma") &&
+           __builtin_cpu_supports("bmi2") && __builtin_cpu_supports("f16c") &&
+           __builtin_cpu_supports("movbe");
+#endif
+  (void)Set;
+  return true;
+}
 
 struct Inputs {
   std::vector<float> Unit, Mixed, Out;
@@ -189,6 +214,24 @@ public:
         }
         std::printf("\n");
       }
+    std::printf("\nThe shared helpers against the same sequences inline (inline time / fast time, "
+                "this run; 'inline': -fast-specular-cost-model=false; 1.00x: as fast)\n\n");
+    std::printf("| row |");
+    for (const char *F : FlagSets)
+      std::printf(" %s |", F);
+    std::printf("\n|---|");
+    for (size_t I = 0; I < std::size(FlagSets); ++I)
+      std::printf("---|");
+    std::printf("\n");
+    for (const Row &R : Rows) {
+      std::printf("| %s |", R.Name);
+      for (int Set = 0; Set < int(std::size(FlagSets)); ++Set) {
+        double Inline = Seconds[benchName(R, Set, "inline")];
+        double Fast = Seconds[benchName(R, Set, "fast")];
+        std::printf(Fast > 0 && Inline > 0 ? " %.2fx |" : " - |", Inline / Fast);
+      }
+      std::printf("\n");
+    }
   }
 
 private:
@@ -204,7 +247,12 @@ int main(int argc, char **argv) {
   for (const Row &R : Rows)
     for (int Set = 0; Set < int(std::size(FlagSets)); ++Set) {
       const std::pair<const char *, const Build *> Builds[] = {
-          {"libm", &LibmBuilds[Set]}, {"fast", &FastBuilds[Set]}, {"total", &TotalBuilds[Set]}};
+          {"libm", &LibmBuilds[Set]},
+          {"fast", &FastBuilds[Set]},
+          {"total", &TotalBuilds[Set]},
+          {"inline", &InlineBuilds[Set]}};
+      if (!runsHere(Set))
+        continue;
       for (auto [Name, B] : Builds)
         benchmark::RegisterBenchmark(benchName(R, Set, Name).c_str(),
                                      [&R, B = B](benchmark::State &State) {

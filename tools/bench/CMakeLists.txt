@@ -1,10 +1,17 @@
 # The benchmark: rows.c compiled by clang under each flag set, plainly
-# ("libm"), with -fast-specular ("fast") and with -fast-specular-policy=total
-# ("total"), all linked into one binary that times them in the same run;
-# rows_cxx.cpp, a C++ per-hit shader, likewise.
+# ("libm"), with -fast-specular ("fast"), with -fast-specular-policy=total
+# ("total") and with the cost model off ("inline": every call's sequence
+# inline, the yardstick of the shared helpers), all linked into one binary
+# that times them in the same run; rows_cxx.cpp, a C++ per-hit shader,
+# likewise. On x86-64 the v3 flag set (AVX2, 8 lanes) sits beside native.
 find_package(benchmark REQUIRED)
 set(objs)
 set(flagsets O3 O3_novec native native_novec fastmath fastmath_novec O3_fastmath Os)
+if(CMAKE_SYSTEM_PROCESSOR MATCHES "^(x86_64|AMD64|amd64)$")
+  list(APPEND flagsets v3)
+  set(FASTPOW_BENCH_V3 ON)
+endif()
+set(flags_v3 -O3 -march=x86-64-v3)
 set(flags_O3 -O3)
 set(flags_O3_novec -O3 -fno-vectorize -fno-slp-vectorize)
 set(flags_native -O3 -march=native)
@@ -14,13 +21,15 @@ set(flags_fastmath_novec -O3 -march=native -ffast-math -fno-vectorize -fno-slp-v
 set(flags_O3_fastmath -O3 -ffast-math)
 set(flags_Os -Os)
 foreach(set ${flagsets})
-  foreach(build libm fast total)
+  foreach(build libm fast total inline)
     set(flags ${flags_${set}})
     if(NOT build STREQUAL "libm")
       list(APPEND flags -mllvm -fast-specular)
     endif()
     if(build STREQUAL "total")
       list(APPEND flags -mllvm -fast-specular-policy=total)
+    elseif(build STREQUAL "inline")
+      list(APPEND flags -mllvm -fast-specular-cost-model=false)
     endif()
     foreach(src rows.c rows_cxx.cpp)
       get_filename_component(stem ${src} NAME_WE)
@@ -33,3 +42,6 @@ foreach(set ${flagsets})
 endforeach()
 add_executable(fastpow_bench Bench.cpp ${objs})
 target_link_libraries(fastpow_bench PRIVATE fastpow_runtime benchmark::benchmark m)
+if(FASTPOW_BENCH_V3)
+  target_compile_definitions(fastpow_bench PRIVATE FASTPOW_BENCH_V3=1)
+endif()

@@ -69,7 +69,9 @@ foreach(set O3 native)
   list(APPEND objs ${obj})
 endforeach()
 add_library(fastpow_report_sleef OBJECT sleef_kernels.c)
-target_compile_options(fastpow_report_sleef PRIVATE -O3 -mavx512f)
+# No -m flags: each vector loop names its ISA (a target attribute), and the
+# report picks the widest the CPU runs.
+target_compile_options(fastpow_report_sleef PRIVATE -O3)
 target_include_directories(fastpow_report_sleef PRIVATE ${FASTPOW_SLEEF_INCLUDE})
 
 add_executable(fastpow-report Report.cpp ${objs} $<TARGET_OBJECTS:fastpow_report_sleef>)
@@ -89,4 +91,10 @@ if(FASTPOW_BUILD_TESTS)
   add_test(NAME report-scene
     COMMAND sh ${dir}/test_scene.sh $<TARGET_FILE:fastpow-report> ${dir}/scenes/materials.scene
             ${CMAKE_SOURCE_DIR}/test/lit/Transforms/Inputs/bad.scene ${out})
+  # As on a CPU with SSE2 alone: every peer is still there, SLEEF at 4 lanes,
+  # and the header says so.
+  if(CMAKE_SYSTEM_PROCESSOR MATCHES "^(x86_64|AMD64|amd64)$")
+    add_test(NAME report-sse2
+      COMMAND sh -c "$<TARGET_FILE:fastpow-report> --quick --widest-isa=sse2 --out ${out}/quick-sse2 > /dev/null && ${FASTPOW_PYTHON} ${dir}/check_report.py ${out}/quick-sse2 --isa 'SSE2 (4 float lanes)'")
+  endif()
 endif()

@@ -9,6 +9,7 @@
 //===----------------------------------------------------------------------===//
 
 #include "StiffSuite.h"
+#include "sleef_kernels.h"
 
 #include "fastpow/Rungs.h"
 #include "fastpow/Scene.h"
@@ -65,12 +66,6 @@ void peers_native_prepare_table512(float);
 void peers_novec_prepare_table512(float);
 void libmvec_O3_loop_powf(const float *, float, float *, int);
 void libmvec_native_loop_powf(const float *, float, float *, int);
-void sleef_loop_u10(const float *, float, float *, int);
-void sleef_scalar_loop_u10(const float *, float, float *, int);
-float sleef_chain_u10(float, float, int);
-void sleef_loop_fast_u3500(const float *, float, float *, int);
-void sleef_scalar_loop_fast_u3500(const float *, float, float *, int);
-float sleef_chain_fast_u3500(float, float, int);
 }
 
 namespace {
@@ -86,6 +81,12 @@ llvm::cl::opt<std::string> SceneFile("scene",
 llvm::cl::opt<bool> Quick("quick",
                           llvm::cl::desc("Fewer inputs and a shorter search (the tests' run)"),
                           llvm::cl::cat(Category));
+llvm::cl::opt<std::string> WidestISA(
+    "widest-isa",
+    llvm::cl::desc("Time SLEEF's loops at no wider an ISA than this one, as on a CPU "
+                   "without the wider ones: avx512f, avx2, sse4.1 or sse2 (default: "
+                   "the widest this CPU has)"),
+    llvm::cl::value_desc("ISA"), llvm::cl::init(""), llvm::cl::cat(Category));
 llvm::cl::opt<bool> NoPlots("no-plots", llvm::cl::desc("Skip the PNGs"),
                             llvm::cl::cat(Category));
 
@@ -179,14 +180,16 @@ std::vector<Method> methods() {
   Peer("libmvec", "glibc's vector powf (-fno-math-errno -fveclib=libmvec)",
        libmvec_O3_loop_powf, libmvec_native_loop_powf, peers_novec_loop_powf,
        peers_novec_chain_powf, Any);
-  if (__builtin_cpu_supports("avx512f")) {
-    Peer("sleef_u10", "SLEEF Sleef_powf16_u10 (AVX-512; scalar columns Sleef_powf_u10)",
-         sleef_loop_u10, sleef_loop_u10, sleef_scalar_loop_u10, sleef_chain_u10, Any);
-    Peer("sleef_fast_u3500",
-         "SLEEF Sleef_fastpowf16_u3500 (AVX-512; scalar columns Sleef_fastpowf_u3500)",
-         sleef_loop_fast_u3500, sleef_loop_fast_u3500, sleef_scalar_loop_fast_u3500,
-         sleef_chain_fast_u3500, Any);
-  }
+  // SLEEF at the widest width this CPU has (both vector columns).
+  const sleef_entry Sleef = sleef_select(WidestISA.c_str());
+  const std::string Width = std::string(Sleef.isa) + ", " + std::to_string(Sleef.lanes) +
+                            (Sleef.lanes == 1 ? " lane" : " lanes");
+  Peer("sleef_u10", ("SLEEF powf, 1 ulp (" + Width + "; scalar columns Sleef_powf_u10)").c_str(),
+       Sleef.loop_u10, Sleef.loop_u10, Sleef.scalar_loop_u10, Sleef.chain_u10, Any);
+  Peer("sleef_fast_u3500",
+       ("SLEEF fastpowf, 350 ulp (" + Width + "; scalar columns Sleef_fastpowf_u3500)").c_str(),
+       Sleef.loop_fast_u3500, Sleef.loop_fast_u3500, Sleef.scalar_loop_fast_u3500,
+       Sleef.chain_fast_u3500, Any);
   PEER(mineiro_fastpow, "Mineiro's fastpow (fastapprox, 2011)", 256);
   PEER(mineiro_fasterpow, "Mineiro's fasterpow (fastapprox, 2011)", 256);
   PEER(schraudolph, "Schraudolph's single-segment bit trick (1999)", 256);
@@ -492,6 +495,13 @@ std::vector<const Method *> paretoFront(const std::vector<Method> &Ms) {
   return Front;
 }
 
+/// The widest vector ISA this CPU has, as SLEEF's loops run it; the
+/// compiled loops of the native column take what -march=native gives.
+std::string vectorWidth() {
+  const sleef_entry E = sleef_select(WidestISA.c_str());
+  return std::string(E.isa) + " (" + std::to_string(E.lanes) + " float lanes)";
+}
+
 /// The CPU's model name (Linux), for the plots' title.
 std::string cpuName() {
   std::ifstream In("/proc/cpuinfo");
@@ -519,6 +529,12 @@ int main(int argc, char **argv) {
       "fastpow-report: every rung of the Fastpow accuracy ladder beside the peers "
       "a user would pick instead, on the same inputs in the same run. Writes "
       "DIR/report.md, report.json, report.csv, error_vs_time.png and heatmap.png.\n");
+  if (!WidestISA.empty() && WidestISA != "avx512f" && WidestISA != "avx2" &&
+      WidestISA != "sse4.1" && WidestISA != "sse2") {
+    std::fprintf(stderr, "fastpow-report: --widest-isa=%s: not avx512f, avx2, sse4.1 or sse2\n",
+                 WidestISA.c_str());
+    return 1;
+  }
   std::optional<Scene> Sc;
   if (!SceneFile.empty()) {
     std::string Error;
@@ -563,6 +579,7 @@ int main(int argc, char **argv) {
   // JSON (plot.py reads it), CSV and Markdown.
   Json J;
   J["machine"] = cpuName() + "; times are medians over rounds of the same run";
+  J["vector_isa"] = vectorWidth();
   J["time_key"] = "vec_facts";
   J["domain"] = D.Description;
   for (const Method &M : Ms) {
@@ -619,7 +636,7 @@ int main(int argc, char **argv) {
 
   std::ostringstream Md;
   Md << "# Fastpow: error against run time\n\n"
-     << "Machine: " << cpuName() << ". Domain: " << D.Description << ". Errors against double-precision pow; "
+     << "Machine: " << cpuName() << "; vector ISA " << vectorWidth() << ". Domain: " << D.Description << ". Errors against double-precision pow; "
      << "max rel for results above 1e-3; max step between adjacent floats in the top "
      << "2^-12 of the base range. Times in ns per element (ratio to glibc powf in "
      << "the same run, higher is faster): scalar throughput and latency without "

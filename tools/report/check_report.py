@@ -2,14 +2,20 @@
 """Checks a fastpow-report run (the ctest 'report-quick'): every rung is in
 the report, passes the whole stiff and extreme suite, makes every exact case
 exact, stays within its own bound, every method is timed at equal facts
-(the front is drawn there), and the plots exist."""
+(the front is drawn there), the main peers (SLEEF's two at this CPU's own
+width among them) are there, and the plots exist."""
+import argparse
 import json
 import os
 import sys
 
 
 def main():
-    out = sys.argv[1]
+    ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    ap.add_argument("out")
+    ap.add_argument("--isa", help="the vector ISA the header must name")
+    args = ap.parse_args()
+    out = args.out
     with open(os.path.join(out, "report.json")) as f:
         report = json.load(f)
     problems = []
@@ -31,6 +37,17 @@ def main():
             problems.append(f"{m['name']}: no time at equal facts")
     if report.get("time_key") != "vec_facts" or not report.get("pareto_front"):
         problems.append("the Pareto front is not drawn at equal facts")
+    names = {m["name"] for m in report["methods"]}
+    for peer in ("sleef_u10", "sleef_fast_u3500", "libmvec", "powf"):
+        if peer not in names:
+            problems.append(f"peer {peer} missing")
+    if not report.get("vector_isa"):
+        problems.append("the header does not name the vector ISA")
+    elif args.isa and report["vector_isa"] != args.isa:
+        problems.append(f"vector ISA {report['vector_isa']!r}, not {args.isa!r}")
+    sleef = [m for m in report["methods"] if m["name"].startswith("sleef")]
+    if any(report.get("vector_isa", "?").split(" ")[0] not in m["note"] for m in sleef):
+        problems.append("a SLEEF row does not name the ISA it ran")
     if len(report["methods"]) - len(rungs) < 10:
         problems.append("fewer than 10 peers")
     for png in ("error_vs_time.png", "heatmap.png"):

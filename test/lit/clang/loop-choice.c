@@ -2,7 +2,9 @@
 // vectorizes: the vectorizer decides, and fastpow-finalize keeps the
 // sequence where it did and puts the call back where it did not
 // (-fno-vectorize, -Os, a float reduction in C's order).
-// RUN: %clang-fastpow -O2 -mllvm -fast-specular -Rpass=fastpow -Rpass-missed=fastpow -S -emit-llvm -o %t.vec.ll %s 2>%t.vec.remarks
+// The vector runs keep the shared sequence's variants as calls (a module of
+// many sites; vectorize.c has them inlined).
+// RUN: %clang-fastpow -O2 -mllvm -fast-specular -mllvm -fast-specular-inline-sites=0 -Rpass=fastpow -Rpass-missed=fastpow -S -emit-llvm -o %t.vec.ll %s 2>%t.vec.remarks
 // RUN: FileCheck %s --check-prefix=VEC < %t.vec.ll
 // RUN: FileCheck %s --check-prefix=VEC-REMARK < %t.vec.remarks
 // RUN: %clang-fastpow -O2 -fno-vectorize -fno-slp-vectorize -mllvm -fast-specular -Rpass-missed=fastpow -S -emit-llvm -o %t.novec.ll %s 2>%t.novec.remarks
@@ -57,7 +59,8 @@ float reduction(const float *restrict in, int n) {
 // A trip count the vector loop covers leaves no scalar call of the shared
 // sequence: its variant is still written, and nothing of the bookkeeping is
 // left (the helper is kept in llvm.compiler.used until then).
-// At -Os one that needs none is vectorized, and keeps the sequence.
+// At -Os one that needs none is vectorized, and keeps the sequence, shared
+// (not inlined: optimized for size).
 // OS-LABEL:  define {{.*}} @no_remainder(
 // OS:        call <4 x float> @fastpow.seq.powf.{{[0-9A-F]+}}.N4(
 // NOVEC-LABEL: define {{.*}} @no_remainder(
