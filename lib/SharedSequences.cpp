@@ -86,48 +86,74 @@ Function *createHelper(const PowCall &P, const Plan &Pl, StringRef Key, StringRe
   return H;
 }
 
-/// The lanes of \p Fail, one at a time, through \p Cold (a scalar call taken
-/// as a template), into \p Fast's lanes: a loop over the set bits, so its
+/// The failing lanes of variant \p V, out of line: for each set bit of the
+/// mask, \p Cold (a scalar call taken as a template) on that lane of x and
+/// s, into that lane of the fast result; one loop over the set bits, so its
 /// branches follow the number of failing lanes, not each lane's outcome.
-Value *emitFailingLanes(IRBuilderBase &B, CallInst &Cold, Value *X, Value *S, Value *Fail,
-                        Value *Fast) {
+/// Out of line and cold, so that a loop the variant is inlined into keeps
+/// its constants in registers and spills around this one call only, not
+/// around each library call (zmm and ymm registers are all caller-saved).
+Function *createFailingLanes(Function &V, CallInst &Cold, IntegerType *MaskTy) {
+  Module &M = *V.getParent();
+  LLVMContext &Ctx = M.getContext();
+  Type *X = V.getArg(0)->getType(), *S = V.getArg(1)->getType();
+  Type *R = V.getReturnType();
+  auto *FT = FunctionType::get(R, {X, S, MaskTy, R}, false);
+  Function *L = Function::Create(FT, GlobalValue::InternalLinkage, V.getName() + ".lanes", M);
+  copyCodeGenAttributes(V, *L);
+  L->addFnAttr(Attribute::NoInline);
+  L->addFnAttr(Attribute::Cold);
+  L->setDoesNotThrow();
+  BasicBlock *Entry = BasicBlock::Create(Ctx, "", L);
+  BasicBlock *Lanes = BasicBlock::Create(Ctx, "fastpow.lanes", L);
+  BasicBlock *Done = BasicBlock::Create(Ctx, "", L);
+  IRBuilder<> B(Entry);
+  B.CreateBr(Lanes);
+
+  B.SetInsertPoint(Lanes);
+  PHINode *Left = B.CreatePHI(MaskTy, 2, "fastpow.left");
+  PHINode *Acc = B.CreatePHI(R, 2);
+  Value *Idx = B.CreateBinaryIntrinsic(Intrinsic::cttz, Left, B.getTrue());
+  auto *Lane = cast<CallInst>(Cold.clone());
+  // The vectorizer may pass lanes it never executes (poison, say, from a
+  // masked load); the library call's arguments are noundef: frozen.
+  Lane->setArgOperand(0, B.CreateFreeze(B.CreateExtractElement(L->getArg(0), Idx)));
+  Lane->setArgOperand(1, B.CreateFreeze(B.CreateExtractElement(L->getArg(1), Idx)));
+  B.Insert(Lane);
+  Value *AccNext = B.CreateInsertElement(Acc, Lane, Idx);
+  Value *LeftNext = B.CreateAnd(Left, B.CreateSub(Left, ConstantInt::get(MaskTy, 1)));
+  B.CreateCondBr(B.CreateICmpNE(LeftNext, ConstantInt::get(MaskTy, 0)), Lanes, Done);
+  Left->addIncoming(L->getArg(2), Entry);
+  Left->addIncoming(LeftNext, Lanes);
+  Acc->addIncoming(L->getArg(3), Entry);
+  Acc->addIncoming(AccNext, Lanes);
+
+  B.SetInsertPoint(Done);
+  B.CreateRet(AccNext);
+  return L;
+}
+
+/// \p Fast, with the lanes of \p Fail through the library: a rarely taken
+/// branch to the variant's failing-lanes function.
+Value *emitFailingLanes(IRBuilderBase &B, Function &V, CallInst &Cold, Value *X, Value *S,
+                        Value *Fail, Value *Fast) {
   LLVMContext &Ctx = B.getContext();
   unsigned VF = cast<FixedVectorType>(Fail->getType())->getNumElements();
+  IntegerType *MaskTy = IntegerType::get(Ctx, std::max(VF, 8u));
+  Function *Lanes = createFailingLanes(V, Cold, MaskTy);
   Value *Any = B.CreateOrReduce(Fail);
   Instruction *ThenTerm =
       SplitBlockAndInsertIfThen(Any, &*B.GetInsertPoint(), false,
                                 MDBuilder(Ctx).createBranchWeights(1, 1u << 20));
   BasicBlock *Head = ThenTerm->getParent()->getSinglePredecessor();
   BasicBlock *Done = ThenTerm->getSuccessor(0);
-  BasicBlock *Lanes = ThenTerm->getParent();
-  Lanes->setName("fastpow.lanes");
-  ThenTerm->eraseFromParent();
-  IntegerType *MaskTy = IntegerType::get(Ctx, std::max(VF, 8u));
-  B.SetInsertPoint(Head->getTerminator());
+  B.SetInsertPoint(ThenTerm);
   Value *Bits = B.CreateZExt(B.CreateBitCast(Fail, IntegerType::get(Ctx, VF)), MaskTy);
-
-  B.SetInsertPoint(Lanes);
-  PHINode *Left = B.CreatePHI(MaskTy, 2, "fastpow.left");
-  PHINode *Acc = B.CreatePHI(Fast->getType(), 2);
-  Value *Idx = B.CreateBinaryIntrinsic(Intrinsic::cttz, Left, B.getTrue());
-  auto *Lane = cast<CallInst>(Cold.clone());
-  // The vectorizer may pass lanes it never executes (poison, say, from a
-  // masked load); the library call's arguments are noundef: frozen.
-  Lane->setArgOperand(0, B.CreateFreeze(B.CreateExtractElement(X, Idx)));
-  Lane->setArgOperand(1, B.CreateFreeze(B.CreateExtractElement(S, Idx)));
-  B.Insert(Lane);
-  Value *AccNext = B.CreateInsertElement(Acc, Lane, Idx);
-  Value *LeftNext = B.CreateAnd(Left, B.CreateSub(Left, ConstantInt::get(MaskTy, 1)));
-  B.CreateCondBr(B.CreateICmpNE(LeftNext, ConstantInt::get(MaskTy, 0)), Lanes, Done);
-  Left->addIncoming(Bits, Head);
-  Left->addIncoming(LeftNext, Lanes);
-  Acc->addIncoming(Fast, Head);
-  Acc->addIncoming(AccNext, Lanes);
-
+  Value *Slow = B.CreateCall(Lanes, {X, S, Bits, Fast});
   B.SetInsertPoint(Done, Done->getFirstInsertionPt());
   PHINode *Result = B.CreatePHI(Fast->getType(), 2, "fastpow");
   Result->addIncoming(Fast, Head);
-  Result->addIncoming(AccNext, Lanes);
+  Result->addIncoming(Slow, ThenTerm->getParent());
   return Result;
 }
 
@@ -153,7 +179,7 @@ bool defineVariant(Function &V, Function &H) {
   if (Pl->guarded()) {
     LaneChecks C = emitLaneChecks(B, *P, *Pl);
     Value *Fail = B.CreateNot(C.Lanes, "fastpow.fail");
-    R = emitFailingLanes(B, *Cold, X, S, Fail, R);
+    R = emitFailingLanes(B, V, *Cold, X, S, Fail, R);
   }
   B.CreateRet(R);
   Stand->eraseFromParent();

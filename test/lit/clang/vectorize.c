@@ -26,7 +26,7 @@ static inline float clamp01(float x) { return fminf(fmaxf(x, 0.f), 1.f); }
 // CHECK:       fmul <4 x float> %{{.*}}, {{splat \(float 0x4019666660000000\)|<float 0x4019666660000000, float 0x4019666660000000, float 0x4019666660000000, float 0x4019666660000000>}}
 // CHECK-NOT:   call {{.*}}@powf
 // SHARED:      ret <4 x float>
-// INLINED-NOT: call <4 x float> @fastpow.seq
+// INLINED-NOT: call <4 x float> @fastpow.seq.powf.{{[0-9A-F]+}}.N{{[0-9]+}}(
 // INLINED:     ret void
 void shade_row(float *restrict out, const float *restrict in, int n) {
   for (int i = 0; i < n; ++i)
@@ -50,7 +50,7 @@ void shade_unclamped(float *restrict out, const float *restrict in, int n) {
 // INLINED:       fcmp {{.*}}<4 x float> %broadcast.splat, {{.*}}6.553600e+04
 // INLINED:       vector.body:
 // INLINED-NOT:   fcmp {{.*}}%broadcast.splat
-// INLINED-NOT:   call <4 x float> @fastpow.seq
+// INLINED-NOT:   call <4 x float> @fastpow.seq.powf.{{[0-9A-F]+}}.N{{[0-9]+}}(
 // INLINED:       fmul <4 x float> %broadcast.splat
 // INLINED-NOT:   fcmp {{.*}}%broadcast.splat
 // INLINED:       middle.block:
