@@ -196,13 +196,7 @@ public:
     ConsoleReporter::Finalize();
     std::printf("\nSpeed-up of -fast-specular over the plain build of the same flags "
                 "(plain time / fast time, this run; 'total': -fast-specular-policy=total)\n\n");
-    std::printf("| row | libm ns/elt (-O3) |");
-    for (const char *F : FlagSets)
-      std::printf(" %s |", F);
-    std::printf("\n|---|---|");
-    for (size_t I = 0; I < std::size(FlagSets); ++I)
-      std::printf("---|");
-    std::printf("\n");
+    printHeader(" libm ns/elt (-O3) |");
     for (const Row &R : Rows)
       for (const char *Build : {"fast", "total"}) {
         std::printf("| %s%s | %.2f |", R.Name, Build[0] == 't' ? " (total)" : "",
@@ -216,13 +210,7 @@ public:
       }
     std::printf("\nThe shared helpers against the same sequences inline (inline time / fast time, "
                 "this run; 'inline': -fast-specular-cost-model=false; 1.00x: as fast)\n\n");
-    std::printf("| row |");
-    for (const char *F : FlagSets)
-      std::printf(" %s |", F);
-    std::printf("\n|---|");
-    for (size_t I = 0; I < std::size(FlagSets); ++I)
-      std::printf("---|");
-    std::printf("\n");
+    printHeader("");
     for (const Row &R : Rows) {
       std::printf("| %s |", R.Name);
       for (int Set = 0; Set < int(std::size(FlagSets)); ++Set) {
@@ -235,6 +223,17 @@ public:
   }
 
 private:
+  /// A table's header: the row, \p Extra columns, then one per flag set.
+  static void printHeader(const char *Extra) {
+    std::printf("| row |%s", Extra);
+    for (const char *F : FlagSets)
+      std::printf(" %s |", F);
+    std::printf("\n|---|%s", *Extra ? "---|" : "");
+    for (size_t I = 0; I < std::size(FlagSets); ++I)
+      std::printf("---|");
+    std::printf("\n");
+  }
+
   std::map<std::string, double> Seconds;
 };
 

@@ -47,12 +47,12 @@ void shade_unclamped(float *restrict out, const float *restrict in, int n) {
 // the loop, as they do from the inline form.
 // INLINED-LABEL: @shade_invariant(
 // INLINED:       vector.ph:
-// INLINED:       fcmp {{.*}}<4 x float> %broadcast.splat, {{.*}}6.553600e+04
+// INLINED:       fcmp {{.*}}<4 x float> %{{[^,]+}}, {{.*}}6.553600e+04
 // INLINED:       vector.body:
-// INLINED-NOT:   fcmp {{.*}}%broadcast.splat
+// INLINED-NOT:   6.553600e+04
 // INLINED-NOT:   call <4 x float> @fastpow.seq.powf.{{[0-9A-F]+}}.N{{[0-9]+}}(
-// INLINED:       fmul <4 x float> %broadcast.splat
-// INLINED-NOT:   fcmp {{.*}}%broadcast.splat
+// INLINED:       fmul <4 x float>
+// INLINED-NOT:   6.553600e+04
 // INLINED:       middle.block:
 void shade_invariant(float *restrict out, const float *restrict in, int n, float s) {
   for (int i = 0; i < n; ++i)
