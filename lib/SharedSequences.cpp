@@ -337,29 +337,21 @@ bool defineSharedVariants(Module &M, SmallVectorImpl<Function *> &Defined) {
 
 bool inlineSharedVariants(ArrayRef<Function *> Defined, unsigned MaxSites,
                           SmallVectorImpl<Function *> &Callers) {
-  SmallVector<CallBase *, 16> Sites;
+  SmallVector<CallInst *, 16> Sites;
   for (Function *V : Defined)
-    for (User *U : V->users()) {
-      auto *CB = dyn_cast<CallBase>(U);
-      if (!CB || CB->getCalledFunction() != V)
-        return false; // Its address taken: left as it is.
-      if (!CB->getFunction()->hasOptSize())
-        Sites.push_back(CB);
-    }
+    for (CallInst *CI : callsTo(*V))
+      if (!CI->getFunction()->hasOptSize())
+        Sites.push_back(CI);
   if (Sites.empty() || Sites.size() > MaxSites)
     return false;
   SmallPtrSet<Function *, 8> Seen;
-  for (CallBase *CB : Sites) {
-    Function *Caller = CB->getFunction();
+  for (CallInst *CI : Sites) {
+    Function *Caller = CI->getFunction();
     InlineFunctionInfo IFI;
-    if (!InlineFunction(*CB, IFI).isSuccess())
-      continue;
-    if (Seen.insert(Caller).second)
+    if (InlineFunction(*CI, IFI).isSuccess() && Seen.insert(Caller).second)
       Callers.push_back(Caller);
   }
-  for (Function *V : Defined)
-    if (V->use_empty())
-      V->eraseFromParent();
+  eraseUnused(Defined);
   return !Callers.empty();
 }
 

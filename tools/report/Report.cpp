@@ -143,6 +143,13 @@ struct Method {
   }
 };
 
+/// The widest vector ISA this CPU has, as SLEEF's loops run it; the
+/// compiled loops of the native column take what -march=native gives.
+std::string vectorWidth() {
+  const sleef_entry E = sleef_select(WidestISA.c_str());
+  return std::string(E.isa) + " (" + std::to_string(E.lanes) + " float lanes)";
+}
+
 std::vector<Method> methods() {
   std::vector<Method> Ms;
 #define FASTPOW_RUNG(r)                                                        \
@@ -182,12 +189,11 @@ std::vector<Method> methods() {
        peers_novec_chain_powf, Any);
   // SLEEF at the widest width this CPU has (both vector columns).
   const sleef_entry Sleef = sleef_select(WidestISA.c_str());
-  const std::string Width = std::string(Sleef.isa) + ", " + std::to_string(Sleef.lanes) +
-                            (Sleef.lanes == 1 ? " lane" : " lanes");
-  Peer("sleef_u10", ("SLEEF powf, 1 ulp (" + Width + "; scalar columns Sleef_powf_u10)").c_str(),
+  const std::string Width = vectorWidth();
+  Peer("sleef_u10", ("SLEEF powf, 1 ulp, at " + Width + "; scalar columns Sleef_powf_u10").c_str(),
        Sleef.loop_u10, Sleef.loop_u10, Sleef.scalar_loop_u10, Sleef.chain_u10, Any);
   Peer("sleef_fast_u3500",
-       ("SLEEF fastpowf, 350 ulp (" + Width + "; scalar columns Sleef_fastpowf_u3500)").c_str(),
+       ("SLEEF fastpowf, 350 ulp, at " + Width + "; scalar columns Sleef_fastpowf_u3500").c_str(),
        Sleef.loop_fast_u3500, Sleef.loop_fast_u3500, Sleef.scalar_loop_fast_u3500,
        Sleef.chain_fast_u3500, Any);
   PEER(mineiro_fastpow, "Mineiro's fastpow (fastapprox, 2011)", 256);
@@ -493,13 +499,6 @@ std::vector<const Method *> paretoFront(const std::vector<Method> &Ms) {
     return A->Time.VecFacts < B->Time.VecFacts;
   });
   return Front;
-}
-
-/// The widest vector ISA this CPU has, as SLEEF's loops run it; the
-/// compiled loops of the native column take what -march=native gives.
-std::string vectorWidth() {
-  const sleef_entry E = sleef_select(WidestISA.c_str());
-  return std::string(E.isa) + " (" + std::to_string(E.lanes) + " float lanes)";
 }
 
 /// The CPU's model name (Linux), for the plots' title.
