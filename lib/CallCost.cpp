@@ -24,11 +24,57 @@ namespace {
 // baseline x86-64 build (whose TTI costs are higher) runs on both: on Zen 5
 // it implied 33 to 59, median 38, below Intel's. The latencies are llvm-mca's
 // dependent chain through __powf_fma plus the call and return (2 cycles).
-const CallCostRow Zen{"AMD Zen", 32, 64, "znver5", 12.5, 62};
-const CallCostRow Intel{"Intel", 46, 74, "sapphirerapids", 11.8, 72};
-const CallCostRow AnyX86{"x86-64 (AMD and Intel)", 38, 64, "znver5", 12.5, 62};
+const CallCostRow Zen{"AMD Zen", 32, 64, true, "znver5", 12.5, 62};
+const CallCostRow Intel{"Intel", 46, 74, true, "sapphirerapids", 11.8, 72};
+const CallCostRow AnyX86{"x86-64 (AMD and Intel)", 38, 64, true, "znver5", 12.5, 62};
+
+// AArch64 and riscv64, from llvm-mca only (tools/bench/mca_libm.py, LLVM 22,
+// glibc 2.36's powf from the cross sysroots): the throughput is the call's
+// cost that the scalar sequence's TTI cost implies (its cost times llvm-mca's
+// ratio of powf to sequence); the latency llvm-mca's dependent chain through
+// powf, call and return included.
+const CallCostRow NeoverseN1{"Arm Neoverse N1", 56, 54, false, "neoverse-n1", 25.3, 54};
+const CallCostRow NeoverseN2{"Arm Neoverse N2", 51, 53, false, "neoverse-n2", 13.6, 53};
+const CallCostRow NeoverseV1{"Arm Neoverse V1", 31, 50, false, "neoverse-v1", 8.0, 50};
+const CallCostRow NeoverseV2{"Arm Neoverse V2", 51, 49, false, "neoverse-v2", 11.7, 49};
+const CallCostRow Apple{"Apple", 28, 98, false, "apple-m1", 11.8, 98};
+const CallCostRow CortexA76{"Arm Cortex-A76 class", 45, 94, false, "cortex-a76", 23.3, 94};
+const CallCostRow CortexA55{"Arm Cortex-A55 class", 50, 84, false, "cortex-a55", 33.5, 84};
+const CallCostRow CortexA510{"Arm Cortex-A510 class", 50, 78, false, "cortex-a510", 22.3, 78};
+const CallCostRow A64FX{"Fujitsu A64FX", 58, 118, false, "a64fx", 14.5, 118};
+// A generic AArch64 build runs on all of them: the lowest figures.
+const CallCostRow AnyAArch64{"AArch64 (any core)", 28, 49, false, "apple-m1", 11.8, 98};
+const CallCostRow SiFiveU74{"SiFive U74", 68, 152, false, "sifive-u74", 48.0, 152};
+const CallCostRow SiFiveP670{"SiFive P600 class", 64, 63, false, "sifive-p670", 24.0, 63};
+const CallCostRow SiFiveX280{"SiFive X280", 65, 152, false, "sifive-x280", 48.0, 152};
+const CallCostRow SpacemitX60{"SpacemiT X60", 63, 149, false, "spacemit-x60", 48.0, 149};
+const CallCostRow AnyRISCV64{"riscv64 (any core)", 63, 63, false, "spacemit-x60", 48.0, 149};
 // No measurement on other targets: the figures of the first calibration.
-const CallCostRow Generic{"generic", 56, 55, "", 0, 0};
+const CallCostRow Generic{"generic", 56, 55, true, "", 0, 0};
+
+const CallCostRow *aarch64Row(StringRef CPU) {
+  return StringSwitch<const CallCostRow *>(CPU)
+      .Case("neoverse-n1", &NeoverseN1)
+      .Cases("neoverse-n2", "neoverse-n3", "neoverse-512tvb", &NeoverseN2)
+      .Case("neoverse-v1", &NeoverseV1)
+      .Cases("neoverse-v2", "neoverse-v3", "neoverse-v3ae", "grace", &NeoverseV2)
+      .StartsWith("apple-", &Apple)
+      .Cases("cortex-a76", "cortex-a76ae", "cortex-a77", "cortex-a78", "cortex-a78c", &CortexA76)
+      .Cases("cortex-x1", "cortex-x1c", "ampere1", "ampere1a", "ampere1b", &CortexA76)
+      .Cases("cortex-a55", "cortex-a53", "cortex-a35", &CortexA55)
+      .Cases("cortex-a510", "cortex-a520", "cortex-a520ae", &CortexA510)
+      .Case("a64fx", &A64FX)
+      .Default(nullptr);
+}
+
+const CallCostRow *riscv64Row(StringRef CPU) {
+  return StringSwitch<const CallCostRow *>(CPU)
+      .Cases("sifive-u74", "sifive-u54", "sifive-s76", "sifive-s54", &SiFiveU74)
+      .StartsWith("sifive-p", &SiFiveP670)
+      .Case("sifive-x280", &SiFiveX280)
+      .Case("spacemit-x60", &SpacemitX60)
+      .Default(nullptr);
+}
 
 enum class Vendor { AMD, Intel, Unknown };
 
@@ -67,6 +113,14 @@ Vendor vendorOf(StringRef CPU) {
 
 const CallCostRow &callCostRow(const Function &F) {
   Triple T = compat::targetTriple(*F.getParent());
+  if (T.isAArch64() || T.isRISCV64()) {
+    for (const char *Attr : {"target-cpu", "tune-cpu"}) {
+      StringRef CPU = F.getFnAttribute(Attr).getValueAsString();
+      if (const CallCostRow *Row = T.isAArch64() ? aarch64Row(CPU) : riscv64Row(CPU))
+        return *Row;
+    }
+    return T.isAArch64() ? AnyAArch64 : AnyRISCV64;
+  }
   if (!T.isX86() || !T.isArch64Bit())
     return Generic;
   for (const char *Attr : {"target-cpu", "tune-cpu"}) {

@@ -28,6 +28,10 @@ namespace fastpow {
 struct CallCostRow {
   const char *Family;
   double Throughput, Latency;
+  /// Whether the throughput was calibrated by timing on that family. Where
+  /// not (AArch64, RISC-V: llvm-mca only), a scalar call is taken only if
+  /// its predicted gain also clears the model's worst known error.
+  bool Calibrated;
   /// llvm-mca -mcpu=<Mcpu> on glibc 2.36's __powf_fma fall-through path:
   /// block reciprocal throughput and dependent-chain cycles. Quoted in
   /// remarks and docs beside the calibrated figure.
@@ -38,7 +42,9 @@ struct CallCostRow {
 /// The row for \p F's target CPU ("target-cpu", then "tune-cpu"): Zen for
 /// AMD CPUs, Intel for Intel's, and for a generic x86-64 build (which runs
 /// on both) the lower figures of the two, so a call is only replaced where
-/// it pays on every CPU. Other targets keep the uncalibrated generic row.
+/// it pays on every CPU. AArch64 and riscv64 have a row per core family
+/// from llvm-mca on glibc's own powf, and a generic build the lowest of
+/// its ISA's; other targets keep the first calibration's generic row.
 const CallCostRow &callCostRow(const llvm::Function &F);
 
 /// The library call's throughput cost per element of \p Elt (double pow
@@ -50,6 +56,18 @@ double libmPowLatency(const CallCostRow &Row, const llvm::Type *Elt);
 /// emitted code at least this much faster, which clears the model's own
 /// error (its calibrations move by about 10% between runs and machines).
 constexpr double DefaultMinGain = 1.25;
+
+/// The worst error of the model measured so far: on Zen 5 llvm-mca
+/// predicted the scalar sequence 1.52x faster than glibc's powf, and timing
+/// measured 0.83x (issue 13). A scalar call on an uncalibrated family must
+/// be predicted this much more than the margin; a vector loop's gain (2x to
+/// 7x per lane there) is not held back.
+constexpr double UncalibratedModelError = 1.52 / 0.83;
+
+/// The gain a scalar replacement must be predicted on \p Row's family.
+inline double scalarMinGain(const CallCostRow &Row, double MinGain) {
+  return Row.Calibrated ? MinGain : MinGain * UncalibratedModelError;
+}
 
 } // namespace fastpow
 

@@ -21,15 +21,13 @@ constexpr const char *WrapperAttr = "fastpow-cold-wrapper";
 constexpr const char *VariantAttr = "fastpow-cold-variant"; // = wrapper name
 
 /// The wrapper's body is one call: the original, with the wrapper's
-/// arguments. Returns a copy of it with \p Args, before \p Before.
-CallInst *inlineWrapperCall(Function &Wrapper, ArrayRef<Value *> Args,
-                            Instruction *Before, const DebugLoc &DL) {
+/// arguments. Returns a copy of it with \p Args, not yet inserted.
+CallInst *inlineWrapperCall(Function &Wrapper, ArrayRef<Value *> Args, const DebugLoc &DL) {
   auto *Inner = cast<CallInst>(Wrapper.getEntryBlock().getTerminator()->getOperand(0));
   auto *Copy = cast<CallInst>(Inner->clone());
   for (unsigned I = 0; I < Args.size(); ++I)
     Copy->setArgOperand(I, Args[I]);
   Copy->setDebugLoc(DL);
-  Copy->insertInto(Before->getParent(), Before->getIterator());
   return Copy;
 }
 
@@ -63,7 +61,6 @@ void expandVariantCall(CallInst &VC, Function &Wrapper) {
   LLVMContext &Ctx = VC.getContext();
   unsigned NumArgs = VC.arg_size() - 1;
   Value *Mask = VC.getArgOperand(NumArgs);
-  unsigned VF = cast<FixedVectorType>(Mask->getType())->getNumElements();
   auto *ResultTy = VC.getType();
   DebugLoc DL = VC.getDebugLoc();
 
@@ -73,43 +70,22 @@ void expandVariantCall(CallInst &VC, Function &Wrapper) {
   Instruction *ThenTerm = SplitBlockAndInsertIfThen(Any, &VC, false, Cold);
   BasicBlock *Head = ThenTerm->getParent()->getSinglePredecessor();
   BasicBlock *Done = VC.getParent();
-  Function *F = Done->getParent();
   BasicBlock *Lanes = ThenTerm->getParent();
   Lanes->setName("fastpow.lanes");
-  BasicBlock *Call = BasicBlock::Create(Ctx, "fastpow.lane.call", F, Done);
-  BasicBlock *Next = BasicBlock::Create(Ctx, "fastpow.lane.next", F, Done);
   ThenTerm->eraseFromParent();
 
-  B.SetInsertPoint(Lanes);
-  Type *IdxTy = B.getInt32Ty();
-  PHINode *Idx = B.CreatePHI(IdxTy, 2, "fastpow.lane");
-  PHINode *Acc = B.CreatePHI(ResultTy, 2);
-  B.CreateCondBr(B.CreateExtractElement(Mask, Idx), Call, Next);
-
-  B.SetInsertPoint(Call);
-  SmallVector<Value *, 3> Args;
-  for (unsigned I = 0; I < NumArgs; ++I)
-    Args.push_back(B.CreateExtractElement(VC.getArgOperand(I), Idx));
-  Instruction *Br = B.CreateBr(Next);
-  CallInst *Lane = inlineWrapperCall(Wrapper, Args, Br, DL);
-  B.SetInsertPoint(Br);
-  Value *WithLane = B.CreateInsertElement(Acc, Lane, Idx);
-
-  B.SetInsertPoint(Next);
-  PHINode *AccNext = B.CreatePHI(ResultTy, 2);
-  AccNext->addIncoming(Acc, Lanes);
-  AccNext->addIncoming(WithLane, Call);
-  Value *IdxNext = B.CreateAdd(Idx, ConstantInt::get(IdxTy, 1));
-  B.CreateCondBr(B.CreateICmpULT(IdxNext, ConstantInt::get(IdxTy, VF)), Lanes, Done);
-  Idx->addIncoming(ConstantInt::get(IdxTy, 0), Head);
-  Idx->addIncoming(IdxNext, Next);
-  Acc->addIncoming(PoisonValue::get(ResultTy), Head);
-  Acc->addIncoming(AccNext, Next);
+  LaneLoop Loop = emitLaneLoop(
+      Head, Lanes, Done, Mask, PoisonValue::get(ResultTy), [&](IRBuilderBase &LB, Value *Idx) {
+        SmallVector<Value *, 3> Args;
+        for (unsigned I = 0; I < NumArgs; ++I)
+          Args.push_back(LB.CreateExtractElement(VC.getArgOperand(I), Idx));
+        return LB.Insert(inlineWrapperCall(Wrapper, Args, DL));
+      });
 
   B.SetInsertPoint(Done, Done->begin());
   PHINode *Result = B.CreatePHI(ResultTy, 2);
   Result->addIncoming(PoisonValue::get(ResultTy), Head);
-  Result->addIncoming(AccNext, Next);
+  Result->addIncoming(Loop.Result, Loop.Exit);
   Result->takeName(&VC);
   VC.replaceAllUsesWith(Result);
   VC.eraseFromParent();
@@ -133,7 +109,7 @@ PreservedAnalyses FastpowWidenColdPass::run(Module &M, ModuleAnalysisManager &) 
     if (Cold->getType()->isVectorTy() || !Cold->getCalledFunction())
       continue;
     Function *Wrapper = createWrapper(*Cold);
-    std::string Mappings = declareVectorVariants(*Wrapper, /*Masked=*/true, VariantAttr);
+    std::string Mappings = declareVectorVariants(*Wrapper, *Cold->getFunction(), /*Masked=*/true, VariantAttr);
     SmallVector<Value *, 3> Args(Cold->args());
     CallInst *Call = CallInst::Create(Wrapper, Args, "", Cold->getIterator());
     Call->setDebugLoc(Cold->getDebugLoc());
@@ -168,7 +144,8 @@ bool expandColdCalls(Module &M) {
   for (Function *Wrapper : Wrappers)
     for (CallInst *Call : callsTo(*Wrapper)) {
       SmallVector<Value *, 3> Args(Call->args());
-      CallInst *Inlined = inlineWrapperCall(*Wrapper, Args, Call, Call->getDebugLoc());
+      CallInst *Inlined = inlineWrapperCall(*Wrapper, Args, Call->getDebugLoc());
+      Inlined->insertBefore(Call->getIterator());
       Inlined->takeName(Call);
       Call->replaceAllUsesWith(Inlined);
       Call->eraseFromParent();

@@ -179,6 +179,11 @@ inline llvm::Triple targetTriple(const llvm::Module &M) {
   return llvm::Triple(M.getTargetTriple());
 }
 
+/// Whether the VFABI demangler knows RISC-V's vector ISA ("_ZGVr"), and so
+/// whether scalable variants can be declared for RVV (LLVM 22; the
+/// demangler of LLVM 19 has SVE only and would reject the names).
+constexpr bool HasRVVVectorABI = LLVM_VERSION_MAJOR >= 22;
+
 /// The GPUs whose approximate units the hw rung uses.
 inline bool isGPU(const llvm::Module &M) {
   llvm::Triple T = targetTriple(M);

@@ -159,7 +159,7 @@ void reportPutBack(CallInst &Choice, Function &W, unsigned Copies) {
 
 Value *wrapLoopChoice(IRBuilderBase &B, CallInst &Call, Value *Fast, StringRef Why) {
   Function *W = createChoiceWrapper(Call, Fast->getType(), Why);
-  std::string Mappings = declareVectorVariants(*W, /*Masked=*/false, VariantAttr);
+  std::string Mappings = declareVectorVariants(*W, *Call.getFunction(), /*Masked=*/false, VariantAttr);
   SmallVector<Value *, 4> Args{Fast};
   for (Value *A : Call.args())
     Args.push_back(A);

@@ -341,13 +341,22 @@ static Decision costed(const PowCall &P, Plan Pl, const TargetTransformInfo &TTI
                            "the function is optimized for size (minsize), and the "
                            "replacement is " + std::to_string(Pl.Instructions) +
                                " instructions against one call");
-  bool ScalarPays = Pl.FastCost * Ctx.MinGain <= Pl.CallCost && !F.hasOptSize();
+  // An uncalibrated family's scalar figures carry the model's known error.
+  double ScalarGain = scalarMinGain(Row, Ctx.MinGain);
+  bool ScalarPays = Pl.FastCost * ScalarGain <= Pl.CallCost && !F.hasOptSize();
   std::string Margin = formatv("; it must be predicted at least {0}x faster (min-gain)", number(Ctx.MinGain));
+  std::string ScalarMargin =
+      Row.Calibrated ? Margin
+                     : formatv("; it must be predicted at least {0:F2}x faster (min-gain {1} times "
+                               "{2:F2}, the model's worst error, on a family not calibrated by timing)",
+                               ScalarGain, number(Ctx.MinGain), UncalibratedModelError)
+                           .str();
   auto NotCheaper = [&](const std::string &PerLane) {
     return Decision::leave("NotCheaper", "the replacement would cost " + costText(Pl.FastCost) +
                                              PerLane + " against the call's " +
                                              costText(Pl.CallCost) + " on " + Row.Family +
-                                             " (reciprocal throughput)" + Margin);
+                                             " (reciprocal throughput)" +
+                                             (PerLane.empty() ? ScalarMargin : Margin));
   };
   if (Ctx.InLoop && Lanes == 1 && !ScalarPays) {
     // In a loop the sequence is what lets the loop vectorize: per lane of
@@ -389,11 +398,11 @@ static Decision costed(const PowCall &P, Plan Pl, const TargetTransformInfo &TTI
   Pl.LatencyCosted = true;
   Pl.FastLatency = Cost.Latency;
   Pl.CallLatency = libmPowLatency(Row, Ty->getScalarType());
-  if (Pl.FastLatency * Ctx.MinGain > Pl.CallLatency)
+  if (Pl.FastLatency * ScalarGain > Pl.CallLatency)
     return Decision::leave("NotCheaper", "the replacement's dependent chain would take " +
                                              costText(Pl.FastLatency) + " cycles against the call's " +
                                              costText(Pl.CallLatency) + " on " + Row.Family +
-                                             " (latency)" + Margin);
+                                             " (latency)" + ScalarMargin);
   return Decision::take(Pl);
 }
 

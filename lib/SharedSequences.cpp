@@ -78,7 +78,7 @@ Function *createHelper(const PowCall &P, const Plan &Pl, StringRef Key, StringRe
   lowerPow(*Inner, Here, /*InLoop=*/false);
 
   // Its vector variants, declared; finalize defines those the vectorizer used.
-  std::string Mappings = declareVectorVariants(*H, /*Masked=*/false, VariantAttr);
+  std::string Mappings = declareVectorVariants(*H, *P.Call->getFunction(), /*Masked=*/false, VariantAttr);
   H->addFnAttr(MappingAttr, Mappings);
   // Kept until finalize even where the vectorizer left no scalar call (a
   // trip count the vector loop covers): its variants are written from it.
@@ -133,14 +133,46 @@ Function *createFailingLanes(Function &V, CallInst &Cold, IntegerType *MaskTy) {
   return L;
 }
 
+/// The failing lanes of a scalable variant \p V, out of line as above: its
+/// lane count is known only at run time, so one loop over the lanes, each
+/// checked against the mask (a vector here).
+Function *createScalableFailingLanes(Function &V, CallInst &Cold, Type *MaskTy) {
+  Module &M = *V.getParent();
+  LLVMContext &Ctx = M.getContext();
+  Type *X = V.getArg(0)->getType(), *S = V.getArg(1)->getType();
+  Type *R = V.getReturnType();
+  auto *FT = FunctionType::get(R, {X, S, MaskTy, R}, false);
+  Function *L = Function::Create(FT, GlobalValue::InternalLinkage, V.getName() + ".lanes", M);
+  copyCodeGenAttributes(V, *L);
+  L->addFnAttr(Attribute::NoInline);
+  L->addFnAttr(Attribute::Cold);
+  L->setDoesNotThrow();
+  BasicBlock *Entry = BasicBlock::Create(Ctx, "", L);
+  BasicBlock *Lanes = BasicBlock::Create(Ctx, "fastpow.lanes", L);
+  BasicBlock *Done = BasicBlock::Create(Ctx, "", L);
+  BranchInst::Create(Lanes, Entry);
+  LaneLoop Loop = emitLaneLoop(Entry, Lanes, Done, L->getArg(2), L->getArg(3),
+                               [&](IRBuilderBase &B, Value *Idx) {
+                                 auto *Lane = cast<CallInst>(Cold.clone());
+                                 // Frozen, as above.
+                                 Lane->setArgOperand(0, B.CreateFreeze(B.CreateExtractElement(L->getArg(0), Idx)));
+                                 Lane->setArgOperand(1, B.CreateFreeze(B.CreateExtractElement(L->getArg(1), Idx)));
+                                 return B.Insert(Lane);
+                               });
+  ReturnInst::Create(Ctx, Loop.Result, Done);
+  return L;
+}
+
 /// \p Fast, with the lanes of \p Fail through the library: a rarely taken
 /// branch to the variant's failing-lanes function.
 Value *emitFailingLanes(IRBuilderBase &B, Function &V, CallInst &Cold, Value *X, Value *S,
                         Value *Fail, Value *Fast) {
   LLVMContext &Ctx = B.getContext();
-  unsigned VF = cast<FixedVectorType>(Fail->getType())->getNumElements();
+  auto *FixedFail = dyn_cast<FixedVectorType>(Fail->getType());
+  unsigned VF = FixedFail ? FixedFail->getNumElements() : 0;
   IntegerType *MaskTy = IntegerType::get(Ctx, std::max(VF, 8u));
-  Function *Lanes = createFailingLanes(V, Cold, MaskTy);
+  Function *Lanes = FixedFail ? createFailingLanes(V, Cold, MaskTy)
+                              : createScalableFailingLanes(V, Cold, Fail->getType());
   Value *Any = B.CreateOrReduce(Fail);
   Instruction *ThenTerm =
       SplitBlockAndInsertIfThen(Any, &*B.GetInsertPoint(), false,
@@ -148,7 +180,8 @@ Value *emitFailingLanes(IRBuilderBase &B, Function &V, CallInst &Cold, Value *X,
   BasicBlock *Head = ThenTerm->getParent()->getSinglePredecessor();
   BasicBlock *Done = ThenTerm->getSuccessor(0);
   B.SetInsertPoint(ThenTerm);
-  Value *Bits = B.CreateZExt(B.CreateBitCast(Fail, IntegerType::get(Ctx, VF)), MaskTy);
+  Value *Bits =
+      FixedFail ? B.CreateZExt(B.CreateBitCast(Fail, IntegerType::get(Ctx, VF)), MaskTy) : Fail;
   Value *Slow = B.CreateCall(Lanes, {X, S, Bits, Fast});
   B.SetInsertPoint(Done, Done->getFirstInsertionPt());
   PHINode *Result = B.CreatePHI(Fast->getType(), 2, "fastpow");
@@ -158,7 +191,8 @@ Value *emitFailingLanes(IRBuilderBase &B, Function &V, CallInst &Cold, Value *X,
 }
 
 /// Writes the body of the variant \p V of helper \p H: the plan's sequence
-/// on vectors and, for a guard, the original call on the failing lanes.
+/// on vectors and, for a guard, the original call on the failing lanes
+/// (of a masked variant, those of its active lanes only).
 bool defineVariant(Function &V, Function &H) {
   std::optional<Plan> Pl = decodePlan(H.getFnAttribute(PlanAttr).getValueAsString());
   CallInst *Cold = coldCallOf(H);
@@ -179,6 +213,8 @@ bool defineVariant(Function &V, Function &H) {
   if (Pl->guarded()) {
     LaneChecks C = emitLaneChecks(B, *P, *Pl);
     Value *Fail = B.CreateNot(C.Lanes, "fastpow.fail");
+    if (V.arg_size() == 3)
+      Fail = B.CreateAnd(Fail, V.getArg(2), "fastpow.fail.active");
     R = emitFailingLanes(B, V, *Cold, X, S, Fail, R);
   }
   B.CreateRet(R);

@@ -18,9 +18,11 @@
 #include <cmath>
 #include <cstdint>
 #include <cstdio>
+#include <cstdlib>
 #include <cstring>
 #include <functional>
 #include <random>
+#include <tuple>
 #include <vector>
 
 using fastpow::bitsOf;
@@ -73,7 +75,9 @@ BUILD_KERNELS(poly3)
 BUILD_KERNELS(poly4)
 BUILD_KERNELS(poly5)
 BUILD_KERNELS(poly6)
+#ifndef FASTPOW_EXEC_FUSED
 BUILD_KERNELS(poly5fma)
+#endif
 BUILD_KERNELS(libm)
 #define CHOICE_DECLARE(P)                                                      \
   void P##_clamped(float *, const float *, int);                               \
@@ -95,10 +99,14 @@ float fast_total_runtime(float, float);
 namespace {
 
 unsigned Passed = 0, Failed = 0;
+// The step through (0, 1)'s floats of the error-bound check (--inputs: a
+// coarser one, about 170,000 points).
+uint32_t BoundStride = 61;
 
 void report(bool OK, const char *What, const char *Name, const char *Detail) {
   (OK ? Passed : Failed)++;
   std::printf("%s %-34s %-12s %s\n", OK ? "PASS" : "FAIL", What, Name, Detail);
+  std::fflush(stdout); // A crash under qemu shows where it happened.
 }
 
 /// Compares Got(x) and Want(x) bit for bit over \p In; NaNs match any NaN.
@@ -154,6 +162,11 @@ std::vector<float> chosenInputs(size_t Total) {
   return In;
 }
 
+/// \p N, or all of \p In where it has fewer (a run with --inputs).
+std::ptrdiff_t upTo(const std::vector<float> &In, size_t N) {
+  return std::ptrdiff_t(std::min(In.size(), N));
+}
+
 struct ConstantKernel {
   const char *Name;
   float S;
@@ -198,7 +211,9 @@ struct Build {
 #define poly3_ENTRY(name, s) KERNEL_ENTRY(poly3, name, s)
 #define poly4_ENTRY(name, s) KERNEL_ENTRY(poly4, name, s)
 #define poly5_ENTRY(name, s) KERNEL_ENTRY(poly5, name, s)
+#ifndef FASTPOW_EXEC_FUSED
 #define poly5fma_ENTRY(name, s) KERNEL_ENTRY(poly5fma, name, s)
+#endif
 #define poly6_ENTRY(name, s) KERNEL_ENTRY(poly6, name, s)
 #define BUILD(P, Variant, Budget)                                              \
   Build {                                                                      \
@@ -209,12 +224,19 @@ struct Build {
   }
 
 /// The default build (fmul, no budget), and one per named rung with a budget;
-/// on a CPU with FMA also poly5 built for one (-march=haswell), which emits
-/// the fused form.
+/// on an x86-64 CPU with FMA also poly5 built for one (-march=haswell),
+/// which emits the fused form. A cross build for a target whose FMA is as
+/// cheap as a multiply (AArch64, RISC-V with F) has the polynomials fused
+/// throughout (FASTPOW_EXEC_FUSED) and no separate fused build.
 std::vector<Build> builds() {
   std::vector<Build> All = {BUILD(fast, "fmul", false),  BUILD(paper, "paper", true),
           BUILD(poly3, "poly3", true), BUILD(poly4, "poly4", true),
           BUILD(poly5, "poly5", true), BUILD(poly6, "poly6", true)};
+#ifdef FASTPOW_EXEC_FUSED
+  for (Build &B : All)
+    B.Fused = B.Rung > 1; // The polynomial rungs (paper and fmul have no fused form).
+  return All;
+#else
   if (__builtin_cpu_supports("fma") && __builtin_cpu_supports("avx2")) {
     Build Fused = BUILD(poly5fma, "poly5", true);
     Fused.Fused = true;
@@ -223,6 +245,7 @@ std::vector<Build> builds() {
     std::printf("-- no FMA on this CPU: the fused build is not run\n");
   }
   return All;
+#endif
 }
 
 /// The reference for powf(clamp01(x), s) as the pass lowers it: a multiply
@@ -271,7 +294,7 @@ void checkErrorBound(const char *Name, const std::function<float(float)> &Fast,
                      float S, double Bound) {
   // Over (0, 1): within the bound of docs/ACCURACY.md.
   double Worst = 0;
-  for (uint32_t B = 1; B < 0x3F800000; B += 61) {
+  for (uint32_t B = 1; B < 0x3F800000; B += BoundStride) {
     float X = floatOf(B);
     Worst = std::max(Worst, std::fabs(double(Fast(X)) - std::pow(double(X), double(S))));
   }
@@ -296,7 +319,7 @@ void checkCallForms(const Build &B, const std::vector<float> &In) {
     material M{0.5f, S};
     char Name[32];
     std::snprintf(Name, sizeof Name, "material %g", S);
-    std::vector<float> Some(In.begin(), In.begin() + 1000000);
+    std::vector<float> Some(In.begin(), In.begin() + upTo(In, 1000000));
     expectSameBits("runtime exponent", Name, Some,
                    [&](float D) { return B.Material(&M, D); },
                    [&](float D) {
@@ -309,8 +332,8 @@ void checkCallForms(const Build &B, const std::vector<float> &In) {
     material M{0.5f, S};
     char Name[32];
     std::snprintf(Name, sizeof Name, "std_material %g", S);
-    std::vector<float> Some(In.begin(), In.begin() + 1000000);
-    Some.insert(Some.end(), In.end() - 200000, In.end());
+    std::vector<float> Some(In.begin(), In.begin() + upTo(In, 1000000));
+    Some.insert(Some.end(), In.end() - upTo(In, 200000), In.end());
     expectSameBits("guarded: base and exponent", Name, Some,
                    [&](float D) { return B.StdMaterial(&M, D); },
                    [&](float D) {
@@ -375,7 +398,7 @@ void checkGuardedLoops(const Build &B, const std::vector<float> &In) {
   for (float S : {0.0f, 6.35f, 300.0f, 1425.0f, -1.0f, NAN}) {
     char Name[48];
     std::snprintf(Name, sizeof Name, "row_invariant s=%g", S);
-    std::vector<float> Some(In.begin(), In.begin() + 1000000);
+    std::vector<float> Some(In.begin(), In.begin() + upTo(In, 1000000));
     expectRowBits("vector guard: run-time s", Name, Some,
                   [&](float *O, const float *I, int N) { B.RowInvariant(O, I, N, S); },
                   [&](size_t, float X) {
@@ -402,8 +425,24 @@ void checkGuardedLoops(const Build &B, const std::vector<float> &In) {
 /// Loops built with the cost model on (kernels_choice.c): vectorized, the
 /// sequence's bits in every element (the scalar remainder's too: the count
 /// is odd); scalar, the call put back, libm's bits.
+// Whether choice_vec's loops vectorize on this target: not on a RISC-V
+// without V, whose loops stay scalar (the choice then puts the call back, as
+// in choice_scalar). And whether a float reduction in C's order does: AArch64
+// and RVV vectorize it in order (fadda, vfredosum), so the sequence stays
+// and the sum is the reference's in the same order; x86 does not.
+#if defined(__riscv) && !defined(__riscv_vector)
+constexpr bool VecLoopsVectorize = false;
+#else
+constexpr bool VecLoopsVectorize = true;
+#endif
+#if defined(__aarch64__) || defined(__riscv_vector)
+constexpr bool OrderedReductionsVectorize = true;
+#else
+constexpr bool OrderedReductionsVectorize = false;
+#endif
+
 void checkLoopChoices(const std::vector<float> &All) {
-  std::vector<float> In(All.begin(), All.begin() + 1000003);
+  std::vector<float> In(All.begin(), All.begin() + upTo(All, 1000003));
   auto Fmul = [](float X, float S) { return fastpowf_rung(fastpow_rung_find("fmul"), X, S); };
   auto Clamped = [&](bool Fast) {
     return [=](size_t, float X) {
@@ -417,10 +456,11 @@ void checkLoopChoices(const std::vector<float> &All) {
       return Fast && C <= 1.f ? Fmul(C, 23.7f) : ::powf(C, 23.7f);
     };
   };
-  expectRowBits("loop choice: vectorized, reference", "clamped", In, choice_vec_clamped,
-                Clamped(true));
-  expectRowBits("loop choice: vectorized, reference", "below_only", In,
-                choice_vec_below_only, BelowOnly(true));
+  const char *Vectorized =
+      VecLoopsVectorize ? "loop choice: vectorized, reference" : "loop choice: scalar target, libm";
+  expectRowBits(Vectorized, "clamped", In, choice_vec_clamped, Clamped(VecLoopsVectorize));
+  expectRowBits(Vectorized, "below_only", In, choice_vec_below_only,
+                BelowOnly(VecLoopsVectorize));
   expectRowBits("loop choice: scalar, libm powf", "clamped", In, choice_scalar_clamped,
                 Clamped(false));
   expectRowBits("loop choice: scalar, libm powf", "below_only", In, choice_scalar_below_only,
@@ -428,8 +468,8 @@ void checkLoopChoices(const std::vector<float> &All) {
   for (float S : {0.0f, 6.35f, 1425.0f, -1.0f}) {
     char Name[48];
     std::snprintf(Name, sizeof Name, "invariant s=%g", S);
-    bool InRange = S >= 0 && S < 65536;
-    expectRowBits("loop choice: vectorized, reference", Name, In,
+    bool InRange = VecLoopsVectorize && S >= 0 && S < 65536;
+    expectRowBits(Vectorized, Name, In,
                   [&](float *O, const float *I, int N) { choice_vec_invariant(O, I, N, S); },
                   [&](size_t, float X) {
                     float C = fast_clamp(X);
@@ -439,24 +479,32 @@ void checkLoopChoices(const std::vector<float> &All) {
                   [&](float *O, const float *I, int N) { choice_scalar_invariant(O, I, N, S); },
                   [&](size_t, float X) { return ::powf(fast_clamp(X), S); });
   }
-  // A float reduction in C's order does not vectorize: both builds put the
-  // call back, and the sum is libm's to the bit.
-  float Want = 0.f;
-  for (float X : In)
-    Want += ::powf(fast_clamp(X), 6.35f);
-  for (auto [Name, Reduce] : {std::pair{"vec", choice_vec_reduction},
-                              std::pair{"scalar", choice_scalar_reduction}}) {
+  // A float reduction in C's order: where it stays scalar the call is put
+  // back and the sum is libm's to the bit; where it vectorizes in order the
+  // sequence stays, and the sum is the reference's in C's order.
+  float Libm = 0.f, Fast = 0.f;
+  for (float X : In) {
+    Libm += ::powf(fast_clamp(X), 6.35f);
+    Fast += Fmul(fast_clamp(X), 6.35f);
+  }
+  for (auto [Name, Reduce, Vectorizes] :
+       {std::tuple{"vec", &choice_vec_reduction, OrderedReductionsVectorize},
+        std::tuple{"scalar", &choice_scalar_reduction, false}}) {
     float Got = Reduce(In.data(), int(In.size()));
+    float Want = Vectorizes ? Fast : Libm;
     char Detail[96];
     std::snprintf(Detail, sizeof Detail, "got %a, want %a", Got, Want);
-    report(bitsOf(Got) == bitsOf(Want), "loop choice: reduction, libm powf", Name, Detail);
+    report(bitsOf(Got) == bitsOf(Want),
+           Vectorizes ? "loop choice: ordered reduction, reference"
+                      : "loop choice: reduction, libm powf",
+           Name, Detail);
   }
 }
 
 /// Exponents below 1 through selects and phis (kernels_scope.c): libm's
 /// bits without a budget; a run-time arm of at least 1 the sequence's.
 void checkScope(const std::vector<float> &All) {
-  std::vector<float> In(All.begin(), All.begin() + 1000000);
+  std::vector<float> In(All.begin(), All.begin() + upTo(All, 1000000));
   auto Fmul = [](float X, float S) { return fastpowf_rung(fastpow_rung_find("fmul"), X, S); };
   struct Level {
     const char *Name;
@@ -500,8 +548,8 @@ void checkTotal(const std::vector<float> &In) {
   for (float S : {0.0f, 0.5f, 6.35f, 1000.0f, -2.5f, -3.0f, 3.0f, INFINITY, NAN}) {
     char Name[32];
     std::snprintf(Name, sizeof Name, "total s=%g", S);
-    std::vector<float> Some(In.begin(), In.begin() + 1000000);
-    Some.insert(Some.end(), In.end() - 200000, In.end()); // Random bits too.
+    std::vector<float> Some(In.begin(), In.begin() + upTo(In, 1000000));
+    Some.insert(Some.end(), In.end() - upTo(In, 200000), In.end()); // Random bits too.
     expectSameBits("total: reference", Name, Some,
                    [&](float D) { return fast_total_runtime(D, S); },
                    [&](float D) { return fastpowf_total(D, S); });
@@ -522,15 +570,46 @@ void checkErrno() {
   report(std::isinf(R) && errno == ERANGE, "errno: cold call sets ERANGE", "below_only", "");
 }
 
+/// The scalable vector length this runs at, in bits (0: none).
+unsigned long scalableVectorBits() {
+  unsigned long Bytes = 0;
+#if defined(__ARM_FEATURE_SVE)
+  __asm__("cntb %0" : "=r"(Bytes));
+#elif defined(__riscv_vector)
+  __asm__("csrr %0, vlenb" : "=r"(Bytes));
+#endif
+  return Bytes * 8;
+}
+
+void checkVectorBits(unsigned long Want) {
+  char Detail[64];
+  unsigned long Got = scalableVectorBits();
+  std::snprintf(Detail, sizeof Detail, "%lu bits, want %lu", Got, Want);
+  report(Got == Want, "scalable vector length", "", Detail);
+}
+
 } // namespace
 
 int main(int argc, char **argv) {
   // --quick: the sanitizer build's run, 10^6 inputs and no exhaustive rows;
   // what it is for is the host code's memory and UB, not more inputs.
-  bool Quick = argc > 1 && std::strcmp(argv[1], "--quick") == 0;
-  std::vector<float> All = chosenInputs(Quick ? 1000000 : 10000000);
+  // --inputs=N: the same with N inputs (the cross builds under qemu).
+  // --vector-bits=N: fails unless the scalable vector length is N (a qemu
+  // -cpu that did not take would test another length than it names).
+  bool Quick = false;
+  size_t Inputs = 10000000, FewerInputs = 2000000;
+  for (int I = 1; I < argc; ++I) {
+    if (std::strcmp(argv[I], "--quick") == 0)
+      Quick = true, Inputs = FewerInputs = 1000000;
+    else if (std::strncmp(argv[I], "--vector-bits=", 14) == 0)
+      checkVectorBits(std::strtoul(argv[I] + 14, nullptr, 10));
+    else if (std::strncmp(argv[I], "--inputs=", 9) == 0)
+      Quick = true, BoundStride = 6101,
+      Inputs = FewerInputs = std::max<size_t>(std::strtoul(argv[I] + 9, nullptr, 10), 100000);
+  }
+  std::vector<float> All = chosenInputs(Inputs);
   // The polynomial rungs share one template: 2 * 10^6 inputs each.
-  std::vector<float> Fewer = chosenInputs(Quick ? 1000000 : 2000000);
+  std::vector<float> Fewer = chosenInputs(FewerInputs);
   for (const Build &B : builds()) {
     bool Segments = B.Rung <= 1; // paper and fmul.
     const std::vector<float> &In = Segments ? All : Fewer;

@@ -28,6 +28,15 @@ config.available_features.add(f"llvm{config.llvm_major}")
 import platform
 if platform.machine() in ("x86_64", "AMD64"):
     config.available_features.add("x86_64")
+# The targets this LLVM was built with (Debian's: all of them).
+import subprocess
+try:
+    targets = subprocess.run([os.path.join(config.llvm_tools_dir, "llvm-config"), "--targets-built"],
+                             capture_output=True, text=True).stdout.split()
+except OSError:
+    targets = []
+for target in targets:
+    config.available_features.add(target.lower() + "-registered-target")
 # CUDA's own headers and libdevice, where the toolkit is installed (the
 # CUDA tests also run without it, on declarations of their own).
 if os.path.exists("/usr/local/cuda/nvvm/libdevice/libdevice.10.bc"):

@@ -7,6 +7,7 @@
 ; RUN: FileCheck %s --check-prefix=REMARK < %t.remarks
 ; RUN: %fastpow-opt -passes='fastpow<isa=xfastpow>,early-cse' -S %s | FileCheck %s --check-prefix=CSE
 ; RUN: %fastpow-opt -passes='fastpow<isa=xfastpow;no-cost-model>' -pass-remarks=fastpow -disable-output %s 2>&1 | FileCheck %s --check-prefix=VEC
+; RUN: %fastpow-opt -passes='fastpow<isa=xfastpow;no-cost-model>' -S %s | FileCheck %s --check-prefix=SOFTCONV
 ; Without the option riscv64 gets the software rungs, and no reference.
 ; RUN: %fastpow-opt -passes='fastpow' -S %s | FileCheck %s --check-prefix=SOFT
 ; RUN: %fastpow-opt -passes='fastpow<variant=xfastpow>' -pass-remarks-missed=fastpow -disable-output %s 2>&1 | FileCheck %s --check-prefix=NOISA
@@ -68,11 +69,17 @@ define float @material(float %x, float %s) #0 {
   ret float %r
 }
 
-; Without a float unit (soft float), the integer conversion.
+; Without a float unit (soft float), the integer conversion. It costs 28
+; against the call's 63: 2.25x, short of the 2.29x a scalar call needs on a
+; family not calibrated by timing (CallCost.h), so the cost model leaves it.
 ; CHECK-LABEL: define float @material_soft(
-; CHECK-NOT:  @llvm.round
-; CHECK:  %[[S:.*]] = select i1 %{{.*}}, i32 %{{.*}}, i32 %{{.*}}
-; CHECK:  call i32 asm ".insn r 11, 0, 0, $0, $1, $2", "=r,r,r"(i32 %{{.*}}, i32 %[[S]])
+; CHECK-NOT:  call i32 asm
+; CHECK:  call float @powf(float %b, float %s)
+; REMARK: left 'powf' alone: the replacement would cost 28 against the call's 63 on riscv64 (any core) (reciprocal throughput); it must be predicted at least 2.29x faster (min-gain 1.25 times 1.83, the model's worst error, on a family not calibrated by timing)
+; SOFTCONV-LABEL: define float @material_soft(
+; SOFTCONV-NOT:  @llvm.round
+; SOFTCONV:  %[[S:.*]] = select i1 %{{.*}}, i32 %{{.*}}, i32 %{{.*}}
+; SOFTCONV:  call i32 asm ".insn r 11, 0, 0, $0, $1, $2", "=r,r,r"(i32 %{{.*}}, i32 %[[S]])
 define float @material_soft(float %x, float %s) {
   %b = call float @llvm.maxnum.f32(float %x, float 0.0)
   %r = call float @powf(float %b, float %s)

@@ -1,8 +1,11 @@
 // The Fastpow instruction through clang's full pipeline for riscv64: a
 // clamped specular loop is one `.insn` (custom-0, 0x0B) per element, with
 // the exponent's 8.16 value built once outside the loop, and no powf call.
-// Without -fast-specular-isa=xfastpow the same build gets the software
-// sequence; on another target the option is an error, one line.
+// Without -fast-specular-isa=xfastpow the software sequence would do, but
+// rv64gc's loop stays scalar, and a scalar call on a core family not
+// calibrated by timing is taken only if predicted 2.29x faster (CallCost.h):
+// llvm-mca predicts 1.9x to 2.0x on riscv64, so the call stays. On another
+// target the option is an error, one line.
 // RUN: %clang-fastpow --target=riscv64-linux-gnu -O2 -mllvm -fast-specular -mllvm -fast-specular-isa=xfastpow -Rpass=fastpow -S -o %t.s %s 2> %t.remarks
 // RUN: FileCheck %s < %t.s
 // RUN: FileCheck %s --check-prefix=REMARK < %t.remarks
@@ -25,7 +28,7 @@ float powf(float, float);
 // ENCODING:    {{[0-9a-f]{6}[08]b}} {{ *}}<unknown>
 // SOFT-LABEL:  shade:
 // SOFT-NOT:    .insn
-// SOFT-NOT:    call powf
+// SOFT:        call powf
 // SOFT:        ret
 void shade(float *restrict out, const float *restrict ndoth, int n) {
   for (int i = 0; i < n; ++i)

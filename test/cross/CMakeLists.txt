@@ -1,0 +1,131 @@
+# The execution test on other ISAs: test/exec's kernels cross-compiled by
+# the clang of this LLVM with the plugin, its ExecTest.cpp and the runtime
+# reference compiled for the same target, linked statically and run under
+# qemu-user at several vector lengths. Every result must equal the
+# reference inside the domain and that platform's libm outside it, as on
+# x86-64. Needs the cross sysroots (g++-aarch64-linux-gnu,
+# g++-riscv64-linux-gnu) and qemu-user 8 or later (Debian 12's 7.2 aborts
+# translating some RVV code: bookworm-backports has 10.0); a target whose
+# tools are missing is skipped with a warning. (Not in the sanitizer build:
+# the cross objects are not instrumented.)
+if(FASTPOW_SANITIZE)
+  return()
+endif()
+
+set(exec ${CMAKE_SOURCE_DIR}/test/exec)
+# Inputs per run: the segment edges, the underflow edges, what the guards
+# fold, and random bits to this many in all (10^7 natively).
+set(FASTPOW_CROSS_INPUTS 150000 CACHE STRING "Inputs per cross-ISA exec run under qemu")
+
+function(fastpow_qemu_version qemu out)
+  execute_process(COMMAND ${qemu} --version OUTPUT_VARIABLE text ERROR_QUIET)
+  string(REGEX MATCH "version ([0-9]+)" _ "${text}")
+  set(${out} "${CMAKE_MATCH_1}" PARENT_SCOPE)
+endfunction()
+
+# fastpow_cross_exec(NAME n TARGET triple QEMU prog FLAGS ... CPUS cpu=bits ...)
+# builds test/exec for one target and flag set, and adds one test per qemu
+# -cpu, each checked to run at its scalable vector length in bits (0: none).
+function(fastpow_cross_exec)
+  cmake_parse_arguments(X "" "NAME;TARGET;QEMU" "FLAGS;CPUS" ${ARGN})
+  set(out ${CMAKE_CURRENT_BINARY_DIR}/${X_NAME})
+  file(MAKE_DIRECTORY ${out})
+  set(cc --target=${X_TARGET} ${X_FLAGS})
+  set(cost_off -mllvm -fast-specular -mllvm -fast-specular-cost-model=false)
+  set(budget -mllvm -fast-specular-max-abs-error=0.02)
+  set(objects)
+  macro(kernel name source prefix)
+    fastpow_compile_kernel(OUTPUT ${out}/${name}.o SOURCE ${exec}/${source} PREFIX ${prefix}
+      FLAGS ${cc} ${ARGN})
+    list(APPEND objects ${out}/${name}.o)
+  endmacro()
+  kernel(kernels_fast kernels.c fast -O2 ${cost_off} -mllvm -fast-specular-double
+         -mllvm -fast-specular-variant=fmul)
+  kernel(kernels_std_fast kernels_std.cpp fast -O2 ${cost_off} -mllvm -fast-specular-variant=fmul)
+  foreach(rung paper poly3 poly4 poly5 poly6)
+    kernel(kernels_${rung} kernels.c ${rung} -O2 ${cost_off} -mllvm -fast-specular-double
+           -mllvm -fast-specular-variant=${rung} ${budget})
+    kernel(kernels_std_${rung} kernels_std.cpp ${rung} -O2 ${cost_off}
+           -mllvm -fast-specular-variant=${rung} ${budget})
+  endforeach()
+  kernel(kernels_libm kernels.c libm -O2)
+  kernel(kernels_std_libm kernels_std.cpp libm -O2)
+  kernel(kernels_total_fast kernels_total.c fast -O2 ${cost_off} -mllvm -fast-specular-policy=total)
+  kernel(kernels_choice_vec kernels_choice.c choice_vec -O2 -mllvm -fast-specular)
+  kernel(kernels_choice_scalar kernels_choice.c choice_scalar -O2 -fno-vectorize
+         -fno-slp-vectorize -mllvm -fast-specular)
+  foreach(level O2 O3)
+    kernel(kernels_scope_${level} kernels_scope.c scope_${level} -${level} ${cost_off})
+  endforeach()
+  # The test and the reference: plain clang, no plugin; the reference's
+  # float steps without contraction, as runtime/CMakeLists.txt builds it.
+  foreach(src ExecTest runtime)
+    if(src STREQUAL runtime)
+      set(file ${CMAKE_SOURCE_DIR}/runtime/fastpow.cpp)
+      set(extra -ffp-contract=off -fno-fast-math)
+    else()
+      set(file ${exec}/ExecTest.cpp)
+      set(extra -DFASTPOW_EXEC_FUSED)
+    endif()
+    add_custom_command(OUTPUT ${out}/${src}.o
+      COMMAND ${FASTPOW_CLANG} ${cc} -O2 -x c++ -std=c++17 ${extra} -I${CMAKE_SOURCE_DIR}/include
+              -c ${file} -o ${out}/${src}.o
+      DEPENDS ${file} COMMENT "Compiling ${src} for ${X_NAME}" VERBATIM)
+    list(APPEND objects ${out}/${src}.o)
+  endforeach()
+  add_custom_command(OUTPUT ${out}/exec-test
+    COMMAND ${FASTPOW_CLANG} --driver-mode=g++ ${cc} -static ${objects} -o ${out}/exec-test
+    DEPENDS ${objects} COMMENT "Linking the exec test for ${X_NAME}" VERBATIM)
+  add_custom_target(fastpow-cross-${X_NAME} ALL DEPENDS ${out}/exec-test)
+  foreach(entry ${X_CPUS})
+    string(REGEX REPLACE "=([0-9]+)$" "" cpu "${entry}")
+    string(REGEX REPLACE "^.*=" "" bits "${entry}")
+    set(name cross-${X_NAME}-${bits})
+    if(bits STREQUAL 0)
+      set(name cross-${X_NAME})
+    endif()
+    add_test(NAME ${name}
+      COMMAND ${X_QEMU} -cpu ${cpu} ${out}/exec-test --vector-bits=${bits}
+              --inputs=${FASTPOW_CROSS_INPUTS})
+    set_tests_properties(${name} PROPERTIES
+      PASS_REGULAR_EXPRESSION "exec: [0-9]+ passed, 0 failed")
+  endforeach()
+endfunction()
+
+foreach(arch aarch64 riscv64)
+  find_program(FASTPOW_QEMU_${arch} qemu-${arch})
+  set(qemu ${FASTPOW_QEMU_${arch}})
+  set(sysroot /usr/${arch}-linux-gnu)
+  set(version 0)
+  if(qemu)
+    fastpow_qemu_version(${qemu} version)
+  endif()
+  if(NOT qemu OR version LESS 8 OR NOT EXISTS ${sysroot}/lib/libc.a OR
+     NOT EXISTS ${sysroot}/include/c++)
+    message(WARNING "Fastpow: no ${arch} cross sysroot or qemu-${arch} 8 or later (apt-get "
+                    "install g++-${arch}-linux-gnu, and qemu-user from bookworm-backports): "
+                    "the ${arch} exec round is skipped")
+    continue()
+  endif()
+  if(arch STREQUAL aarch64)
+    # NEON, then SVE at 128 to 2048 bits (qemu's default vector length for
+    # user mode is set by sve-default-vector-length, in bytes).
+    fastpow_cross_exec(NAME aarch64-neon TARGET aarch64-linux-gnu QEMU ${qemu}
+      FLAGS -march=armv8-a CPUS max,sve=off=0)
+    fastpow_cross_exec(NAME aarch64-sve TARGET aarch64-linux-gnu QEMU ${qemu}
+      FLAGS -march=armv8-a+sve CPUS max,sve-default-vector-length=16=128
+      max,sve-default-vector-length=32=256 max,sve-default-vector-length=64=512
+      max,sve-default-vector-length=256=2048)
+  else()
+    fastpow_cross_exec(NAME riscv64 TARGET riscv64-linux-gnu QEMU ${qemu}
+      FLAGS -march=rv64gc CPUS rv64=0)
+    # RVV's scalable variants need LLVM 22's VFABI names (lib/Compat.h):
+    # before it, RVV's guarded loops stay scalar.
+    if(LLVM_VERSION_MAJOR LESS 22)
+      continue()
+    endif()
+    fastpow_cross_exec(NAME riscv64-v TARGET riscv64-linux-gnu QEMU ${qemu}
+      FLAGS -march=rv64gcv CPUS rv64,v=true,vlen=128=128 rv64,v=true,vlen=256=256
+      rv64,v=true,vlen=512=512 rv64,v=true,vlen=1024=1024)
+  endif()
+endforeach()
