@@ -109,11 +109,13 @@ foreach(arch aarch64 riscv64)
   endif()
   if(arch STREQUAL aarch64)
     # NEON, then SVE at 128 to 2048 bits (qemu's default vector length for
-    # user mode is set by sve-default-vector-length, in bytes).
+    # user mode is set by sve-default-vector-length, in bytes). SVE as
+    # Neoverse V1 tunes it, where every loop of the kernels vectorizes at a
+    # scalable width (a generic armv8-a+sve build keeps most at NEON's 4).
     fastpow_cross_exec(NAME aarch64-neon TARGET aarch64-linux-gnu QEMU ${qemu}
       FLAGS -march=armv8-a CPUS max,sve=off=0)
     fastpow_cross_exec(NAME aarch64-sve TARGET aarch64-linux-gnu QEMU ${qemu}
-      FLAGS -march=armv8-a+sve CPUS max,sve-default-vector-length=16=128
+      FLAGS -mcpu=neoverse-v1 CPUS max,sve-default-vector-length=16=128
       max,sve-default-vector-length=32=256 max,sve-default-vector-length=64=512
       max,sve-default-vector-length=256=2048)
   else()

@@ -17,7 +17,9 @@ import os
 import re
 import subprocess
 import sys
-import tempfile
+
+sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), ".."))
+from qemu_log import executed_blocks  # noqa: E402
 
 
 def symbols(nm, binary):
@@ -54,37 +56,13 @@ def static_count(objdump, binary, name):
 def dynamic_count(qemu, binary, ranges):
     """Instructions executed inside each of `ranges`, from qemu's
     translation and execution logs, and the program's own output."""
-    with tempfile.TemporaryDirectory() as tmp:
-        log = os.path.join(tmp, "qemu.log")
-        run = subprocess.run([qemu, "-d", "in_asm,exec,nochain", "-D", log, binary],
-                             check=True, capture_output=True, text=True)
-        block_size = {}  # TB start pc -> guest instructions in it
-        executed = [0] * len(ranges)
-        current = None
-        with open(log, errors="replace") as f:
-            for line in f:
-                if line.startswith("IN:"):
-                    current = None
-                    continue
-                m = re.match(r"^0x([0-9a-f]+):\s", line)
-                if m:
-                    pc = int(m.group(1), 16)
-                    if current is None:
-                        current = pc
-                        block_size[current] = 0
-                    block_size[current] += 1
-                    continue
-                if line.startswith("Trace "):
-                    current = None
-                    m = re.search(r"\[[0-9a-f]+/([0-9a-f]+)/", line)
-                    if m:
-                        pc = int(m.group(1), 16)
-                        for i, (_, lo, size) in enumerate(ranges):
-                            if lo <= pc < lo + size:
-                                executed[i] += block_size.get(pc, 0)
-                elif not line.strip() or line.startswith("-"):
-                    current = None
-    fields = dict(kv.split("=") for kv in run.stdout.split())
+    stdout, blocks = executed_blocks([qemu, binary])
+    executed = [0] * len(ranges)
+    for pc, size in blocks:
+        for i, (_, lo, span) in enumerate(ranges):
+            if lo <= pc < lo + span:
+                executed[i] += size
+    fields = dict(kv.split("=") for kv in stdout.split())
     return executed, {k: int(v) for k, v in fields.items()}
 
 
