@@ -86,14 +86,13 @@ Function *createHelper(const PowCall &P, const Plan &Pl, StringRef Key, StringRe
   return H;
 }
 
-/// The failing lanes of variant \p V, out of line: for each set bit of the
-/// mask, \p Cold (a scalar call taken as a template) on that lane of x and
-/// s, into that lane of the fast result; one loop over the set bits, so its
-/// branches follow the number of failing lanes, not each lane's outcome.
-/// Out of line and cold, so that a loop the variant is inlined into keeps
-/// its constants in registers and spills around this one call only, not
-/// around each library call (zmm and ymm registers are all caller-saved).
-Function *createFailingLanes(Function &V, CallInst &Cold, IntegerType *MaskTy) {
+/// The function <V>.lanes(x, s, mask, fast) of either form, its blocks
+/// created: an entry that branches to "fastpow.lanes", and the exit.
+struct LanesFunction {
+  Function *F;
+  BasicBlock *Entry, *Lanes, *Done;
+};
+LanesFunction declareFailingLanes(Function &V, Type *MaskTy) {
   Module &M = *V.getParent();
   LLVMContext &Ctx = M.getContext();
   Type *X = V.getArg(0)->getType(), *S = V.getArg(1)->getType();
@@ -107,19 +106,34 @@ Function *createFailingLanes(Function &V, CallInst &Cold, IntegerType *MaskTy) {
   BasicBlock *Entry = BasicBlock::Create(Ctx, "", L);
   BasicBlock *Lanes = BasicBlock::Create(Ctx, "fastpow.lanes", L);
   BasicBlock *Done = BasicBlock::Create(Ctx, "", L);
-  IRBuilder<> B(Entry);
-  B.CreateBr(Lanes);
+  BranchInst::Create(Lanes, Entry);
+  return {L, Entry, Lanes, Done};
+}
 
-  B.SetInsertPoint(Lanes);
-  PHINode *Left = B.CreatePHI(MaskTy, 2, "fastpow.left");
-  PHINode *Acc = B.CreatePHI(R, 2);
-  Value *Idx = B.CreateBinaryIntrinsic(Intrinsic::cttz, Left, B.getTrue());
+/// \p Cold (a scalar call taken as a template) on lane \p Idx of \p L's x
+/// and s. The vectorizer may pass lanes it never executes (poison, say,
+/// from a masked load); the library call's arguments are noundef: frozen.
+CallInst *emitLaneCall(IRBuilderBase &B, CallInst &Cold, Function &L, Value *Idx) {
   auto *Lane = cast<CallInst>(Cold.clone());
-  // The vectorizer may pass lanes it never executes (poison, say, from a
-  // masked load); the library call's arguments are noundef: frozen.
-  Lane->setArgOperand(0, B.CreateFreeze(B.CreateExtractElement(L->getArg(0), Idx)));
-  Lane->setArgOperand(1, B.CreateFreeze(B.CreateExtractElement(L->getArg(1), Idx)));
-  B.Insert(Lane);
+  Lane->setArgOperand(0, B.CreateFreeze(B.CreateExtractElement(L.getArg(0), Idx)));
+  Lane->setArgOperand(1, B.CreateFreeze(B.CreateExtractElement(L.getArg(1), Idx)));
+  return B.Insert(Lane);
+}
+
+/// The failing lanes of variant \p V, out of line: for each set bit of the
+/// mask, \p Cold (a scalar call taken as a template) on that lane of x and
+/// s, into that lane of the fast result; one loop over the set bits, so its
+/// branches follow the number of failing lanes, not each lane's outcome.
+/// Out of line and cold, so that a loop the variant is inlined into keeps
+/// its constants in registers and spills around this one call only, not
+/// around each library call (zmm and ymm registers are all caller-saved).
+Function *createFailingLanes(Function &V, CallInst &Cold, IntegerType *MaskTy) {
+  auto [L, Entry, Lanes, Done] = declareFailingLanes(V, MaskTy);
+  IRBuilder<> B(Lanes);
+  PHINode *Left = B.CreatePHI(MaskTy, 2, "fastpow.left");
+  PHINode *Acc = B.CreatePHI(V.getReturnType(), 2);
+  Value *Idx = B.CreateBinaryIntrinsic(Intrinsic::cttz, Left, B.getTrue());
+  CallInst *Lane = emitLaneCall(B, Cold, *L, Idx);
   Value *AccNext = B.CreateInsertElement(Acc, Lane, Idx);
   Value *LeftNext = B.CreateAnd(Left, B.CreateSub(Left, ConstantInt::get(MaskTy, 1)));
   B.CreateCondBr(B.CreateICmpNE(LeftNext, ConstantInt::get(MaskTy, 0)), Lanes, Done);
@@ -137,29 +151,12 @@ Function *createFailingLanes(Function &V, CallInst &Cold, IntegerType *MaskTy) {
 /// lane count is known only at run time, so one loop over the lanes, each
 /// checked against the mask (a vector here).
 Function *createScalableFailingLanes(Function &V, CallInst &Cold, Type *MaskTy) {
-  Module &M = *V.getParent();
-  LLVMContext &Ctx = M.getContext();
-  Type *X = V.getArg(0)->getType(), *S = V.getArg(1)->getType();
-  Type *R = V.getReturnType();
-  auto *FT = FunctionType::get(R, {X, S, MaskTy, R}, false);
-  Function *L = Function::Create(FT, GlobalValue::InternalLinkage, V.getName() + ".lanes", M);
-  copyCodeGenAttributes(V, *L);
-  L->addFnAttr(Attribute::NoInline);
-  L->addFnAttr(Attribute::Cold);
-  L->setDoesNotThrow();
-  BasicBlock *Entry = BasicBlock::Create(Ctx, "", L);
-  BasicBlock *Lanes = BasicBlock::Create(Ctx, "fastpow.lanes", L);
-  BasicBlock *Done = BasicBlock::Create(Ctx, "", L);
-  BranchInst::Create(Lanes, Entry);
+  auto [L, Entry, Lanes, Done] = declareFailingLanes(V, MaskTy);
   LaneLoop Loop = emitLaneLoop(Entry, Lanes, Done, L->getArg(2), L->getArg(3),
-                               [&](IRBuilderBase &B, Value *Idx) {
-                                 auto *Lane = cast<CallInst>(Cold.clone());
-                                 // Frozen, as above.
-                                 Lane->setArgOperand(0, B.CreateFreeze(B.CreateExtractElement(L->getArg(0), Idx)));
-                                 Lane->setArgOperand(1, B.CreateFreeze(B.CreateExtractElement(L->getArg(1), Idx)));
-                                 return B.Insert(Lane);
+                               [&, L = L](IRBuilderBase &B, Value *Idx) {
+                                 return emitLaneCall(B, Cold, *L, Idx);
                                });
-  ReturnInst::Create(Ctx, Loop.Result, Done);
+  ReturnInst::Create(V.getContext(), Loop.Result, Done);
   return L;
 }
 

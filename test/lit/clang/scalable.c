@@ -5,16 +5,22 @@
 // sequence inline: vscale x 4 floats, one SVE register, RVV's LMUL 2.
 // (Without the variants: "Recipe with invalid costs prevented vectorization
 // at VF=(vscale x 1, vscale x 2, vscale x 4): call to fastpow.cold.powf",
-// NEON's 4 lanes on SVE and a scalar loop on RVV.)
+// NEON's 4 lanes on SVE and a scalar loop on RVV.) The VFABI names RVV's
+// variants from LLVM 22 on.
 //
 // RUN: %clang-fastpow --target=aarch64-linux-gnu -mcpu=neoverse-v1 -O3 -mllvm -fast-specular -S -o /dev/null %s -Rpass=loop-vectorize -Rpass-missed=fastpow 2>&1 | FileCheck %s --check-prefixes=CHECK,SCALABLE
 // RUN: %clang-fastpow --target=aarch64-linux-gnu -mcpu=a64fx -O3 -mllvm -fast-specular -S -o /dev/null %s -Rpass=loop-vectorize -Rpass-missed=fastpow 2>&1 | FileCheck %s --check-prefixes=CHECK,SCALABLE
 // RUN: %clang-fastpow --target=aarch64-linux-gnu -march=armv8-a -O3 -mllvm -fast-specular -S -o /dev/null %s -Rpass=loop-vectorize -Rpass-missed=fastpow 2>&1 | FileCheck %s --check-prefixes=CHECK,NEON
-// REQUIRES: aarch64-registered-target
+// RUN: %if llvm22 %{ %clang-fastpow --target=riscv64-linux-gnu -march=rv64gcv -O3 -mllvm -fast-specular -S -o /dev/null %s -Rpass=loop-vectorize -Rpass-missed=fastpow 2>&1 | FileCheck %s --check-prefixes=CHECK,SCALABLE %}
+// RUN: %if llvm22 %{ %clang-fastpow --target=riscv64-linux-gnu -mcpu=spacemit-x60 -O3 -mllvm -fast-specular -S -o /dev/null %s -Rpass=loop-vectorize -Rpass-missed=fastpow 2>&1 | FileCheck %s --check-prefixes=CHECK,SCALABLE %}
+// RUN: %if llvm22 %{ %clang-fastpow --target=riscv64-linux-gnu -mcpu=sifive-x280 -O3 -mllvm -fast-specular -S -o /dev/null %s -Rpass=loop-vectorize -Rpass-missed=fastpow 2>&1 | FileCheck %s --check-prefixes=CHECK,SCALABLE %}
+// REQUIRES: aarch64-registered-target, riscv-registered-target
 //
-// The masked SVE variant is the one the vectorizer calls; finalize expands
-// it, so no variant survives.
+// The masked SVE or RVV variant is the one the vectorizer calls (RVV's with
+// the vector length's active lanes); finalize expands it, so no variant
+// survives.
 // RUN: %clang-fastpow --target=aarch64-linux-gnu -mcpu=neoverse-v1 -O3 -mllvm -fast-specular -S -emit-llvm -o - %s | FileCheck %s --check-prefix=IR
+// RUN: %if llvm22 %{ %clang-fastpow --target=riscv64-linux-gnu -march=rv64gcv -O3 -mllvm -fast-specular -S -emit-llvm -o - %s | FileCheck %s --check-prefix=IR %}
 
 float powf(float, float);
 static inline float clamp01(float x) { return __builtin_fmaxf(__builtin_fminf(x, 1.f), 0.f); }
