@@ -9,6 +9,7 @@ add_library(Fastpow MODULE
   FunctionOptIn.cpp
   GPULibrary.cpp
   LoopChoice.cpp
+  LoopShape.cpp
   Lowering.cpp
   Options.cpp
   Planner.cpp

@@ -7,6 +7,9 @@
 #include "llvm/IR/Function.h"
 #include "llvm/IR/Module.h"
 #include "llvm/IR/Type.h"
+#include "llvm/Support/Format.h"
+#include "llvm/Support/FormatVariadic.h"
+#include "llvm/Support/raw_ostream.h"
 #include "llvm/TargetParser/Triple.h"
 
 #include <algorithm>
@@ -134,6 +137,17 @@ const CallCostRow &callCostRow(const Function &F) {
     }
   }
   return AnyX86;
+}
+
+std::string marginText(double MinGain, bool Calibrated) {
+  std::string Gain;
+  raw_string_ostream(Gain) << format("%g", MinGain);
+  if (Calibrated)
+    return "; it must be predicted at least " + Gain + "x faster (min-gain)";
+  return formatv("; it must be predicted at least {0:F2}x faster (min-gain {1} times {2:F2}, "
+                 "the model's worst error, on a family not calibrated by timing)",
+                 scalarMinGain(false, MinGain), Gain, UncalibratedModelError)
+      .str();
 }
 
 double libmPowCost(const CallCostRow &Row, const Type *Elt) {

@@ -13,6 +13,8 @@
 
 #include "llvm/ADT/StringRef.h"
 
+#include <string>
+
 namespace llvm {
 class Function;
 class Type;
@@ -64,10 +66,15 @@ constexpr double DefaultMinGain = 1.25;
 /// 7x per lane there) is not held back.
 constexpr double UncalibratedModelError = 1.52 / 0.83;
 
-/// The gain a scalar replacement must be predicted on \p Row's family.
-inline double scalarMinGain(const CallCostRow &Row, double MinGain) {
-  return Row.Calibrated ? MinGain : MinGain * UncalibratedModelError;
+/// The gain a scalar replacement must be predicted on a family, calibrated
+/// or not, with the margin \p MinGain.
+inline double scalarMinGain(bool Calibrated, double MinGain) {
+  return Calibrated ? MinGain : MinGain * UncalibratedModelError;
 }
+
+/// "; it must be predicted at least ...x faster (...)", the end of a remark
+/// that leaves a scalar call (\p Calibrated false: the model's error too).
+std::string marginText(double MinGain, bool Calibrated);
 
 } // namespace fastpow
 

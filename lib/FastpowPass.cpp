@@ -10,6 +10,8 @@
 #include "Lowering.h"
 #include "Planner.h"
 #include "PowCall.h"
+#include "LoopChoice.h"
+#include "LoopShape.h"
 #include "Remarks.h"
 
 #include "llvm/ADT/SmallString.h"
@@ -166,9 +168,8 @@ OptimizationRemark transformedRemark(const PowCall &P, const Plan &Pl, bool InLo
     if (Pl.LatencyCosted)
       R << ", latency " << ore::NV("Latency", unsigned(Pl.FastLatency)) << " against "
         << ore::NV("CallLatency", unsigned(Pl.CallLatency));
-    if (Pl.OnlyIfVectorized)
-      R << "; kept only where the loop vectorizes (per vector lane it costs a "
-           "fraction), the call put back where the loop stays scalar";
+    // (A call that pays only vectorized gets its remark from finalize,
+    // which knows whether the loop vectorized: LoopChoice.h.)
     return R;
   }
 }
@@ -256,6 +257,7 @@ PreservedAnalyses FastpowPass::run(Function &F, FunctionAnalysisManager &FAM) {
     PowCall P;
     Plan Pl;
     bool InLoop; // Read before any guard splits a block (LoopInfo goes stale).
+    std::string TakenRemark; // A loop choice's, for finalize to emit.
   };
   SmallVector<Lowering, 8> Lowerings;
   // One remark per source call: in this function, or, in clang's pipeline,
@@ -265,8 +267,10 @@ PreservedAnalyses FastpowPass::run(Function &F, FunctionAnalysisManager &FAM) {
   auto &TTI = FAM.getResult<TargetIRAnalysis>(F);
   bool OptedIn = functionOptIn(F) == OptIn::On;
   for (const PowCall &P : Calls) {
-    bool InLoop = LI.getLoopFor(P.Call->getParent()) != nullptr;
-    Decision D = planPow(P, TLI, TTI, SQ, Opts, InLoop, OptedIn);
+    Loop *L = LI.getLoopFor(P.Call->getParent());
+    bool InLoop = L != nullptr;
+    std::string ScalarLoop = L ? whyLoopStaysScalar(*L, *P.Call, TLI, TTI) : "";
+    Decision D = planPow(P, TLI, TTI, SQ, Opts, InLoop, OptedIn, ScalarLoop);
     if (D.MissedName) {
       if (Opts.ReportMissed) {
         OptimizationRemarkMissed R(DEBUG_TYPE, D.MissedName, userLocation(P.Call),
@@ -278,9 +282,15 @@ PreservedAnalyses FastpowPass::run(Function &F, FunctionAnalysisManager &FAM) {
       }
       continue;
     }
-    if (ORE.enabled())
-      Remarks.add(transformedRemark(P, D.P, InLoop), P.Call);
-    Lowerings.push_back({P, D.P, InLoop});
+    std::string Taken;
+    if (ORE.enabled()) {
+      OptimizationRemark R = transformedRemark(P, D.P, InLoop);
+      if (D.P.OnlyIfVectorized)
+        Taken = R.getMsg();
+      else
+        Remarks.add(std::move(R), P.Call);
+    }
+    Lowerings.push_back({P, D.P, InLoop, std::move(Taken)});
   }
   if (!Shared)
     Remarks.emit();
@@ -288,7 +298,8 @@ PreservedAnalyses FastpowPass::run(Function &F, FunctionAnalysisManager &FAM) {
   bool ChangedCFG = false;
   for (const Lowering &L : Lowerings) {
     ChangedCFG |= L.Pl.guarded();
-    lowerPow(L.P, L.Pl, L.InLoop);
+    if (CallInst *Choice = lowerPow(L.P, L.Pl, L.InLoop); Choice && !L.TakenRemark.empty())
+      setTakenRemark(*Choice, L.TakenRemark);
   }
   bool Changed = !Lowerings.empty();
   if (!Changed)

@@ -5,6 +5,7 @@
 #include "Remarks.h"
 #include "VectorVariants.h"
 
+#include "llvm/ADT/DenseMap.h"
 #include "llvm/ADT/SmallPtrSet.h"
 #include "llvm/ADT/SmallVector.h"
 #include "llvm/Analysis/OptimizationRemarkEmitter.h"
@@ -20,6 +21,7 @@ namespace fastpow {
 namespace {
 
 constexpr const char *ChoiceAttr = "fastpow-choice";            // = the remark's reason
+constexpr const char *TakenAttr = "fastpow-choice-taken";       // = the taken remark
 constexpr const char *VariantAttr = "fastpow-choice-variant";   // = wrapper name
 
 /// The wrapper: (fast, the call's arguments...) -> the original call.
@@ -155,9 +157,23 @@ void reportPutBack(CallInst &Choice, Function &W, unsigned Copies) {
   });
 }
 
+/// The widened site's remark, at \p Site (a choice or a variant call).
+void reportKept(CallInst &Site, Function &W) {
+  StringRef Text = W.getFnAttribute(TakenAttr).getValueAsString();
+  if (Text.empty())
+    return;
+  OptimizationRemarkEmitter ORE(Site.getFunction());
+  ORE.emit([&] {
+    OptimizationRemark R("fastpow", "Transformed", userLocation(&Site), Site.getParent());
+    R << Text << "; the loop vectorized, and per vector lane the sequence costs a "
+                 "fraction of that: kept in its vector body and its remainder";
+    return R;
+  });
+}
+
 } // namespace
 
-Value *wrapLoopChoice(IRBuilderBase &B, CallInst &Call, Value *Fast, StringRef Why) {
+CallInst *wrapLoopChoice(IRBuilderBase &B, CallInst &Call, Value *Fast, StringRef Why) {
   Function *W = createChoiceWrapper(Call, Fast->getType(), Why);
   std::string Mappings = declareVectorVariants(*W, *Call.getFunction(), /*Masked=*/false, VariantAttr);
   SmallVector<Value *, 4> Args{Fast};
@@ -168,9 +184,15 @@ Value *wrapLoopChoice(IRBuilderBase &B, CallInst &Call, Value *Fast, StringRef W
   return Choice;
 }
 
+void setTakenRemark(CallInst &Choice, StringRef Text) {
+  if (Function *W = Choice.getCalledFunction(); W && W->hasFnAttribute(ChoiceAttr))
+    W->addFnAttr(TakenAttr, Text);
+}
+
 bool resolveLoopChoices(Module &M, SmallPtrSetImpl<Function *> &PutBack) {
   SmallVector<Function *, 8> Wrappers;
-  SmallPtrSet<Function *, 8> Widened; // Wrappers the vectorizer widened.
+  // Wrappers the vectorizer widened, and one of each one's variant calls.
+  DenseMap<Function *, CallInst *> Widened;
   SmallVector<Function *, 16> Variants;
   for (Function &F : M) {
     if (F.hasFnAttribute(ChoiceAttr))
@@ -181,8 +203,8 @@ bool resolveLoopChoices(Module &M, SmallPtrSetImpl<Function *> &PutBack) {
   for (Function *V : Variants) {
     Function *W = M.getFunction(V->getFnAttribute(VariantAttr).getValueAsString());
     for (CallInst *VC : callsTo(*V)) {
-      if (W)
-        Widened.insert(W);
+      if (W && Widened.try_emplace(W, VC).second)
+        reportKept(*VC, *W);
       VC->replaceAllUsesWith(VC->getArgOperand(0));
       VC->eraseFromParent();
     }

@@ -33,11 +33,17 @@ namespace fastpow {
 /// Routes \p Fast, the emitted value that replaces \p Call, through a choice
 /// call inserted at \p B's insertion point, and returns the choice. \p Why
 /// is the missed remark's reason should the call be put back.
-llvm::Value *wrapLoopChoice(llvm::IRBuilderBase &B, llvm::CallInst &Call, llvm::Value *Fast,
-                            llvm::StringRef Why);
+llvm::CallInst *wrapLoopChoice(llvm::IRBuilderBase &B, llvm::CallInst &Call, llvm::Value *Fast,
+                               llvm::StringRef Why);
+
+/// The remark the choice \p Choice gets should its site be widened (the
+/// "replaced" text the pass wrote for it): each source call gets one final
+/// remark, "replaced" or "left", once finalize knows which.
+void setTakenRemark(llvm::CallInst &Choice, llvm::StringRef Text);
 
 /// After the vectorizer: resolves every choice as above, adding to \p PutBack
-/// the functions where a call went back. True if anything changed.
+/// the functions where a call went back, and emits each site's one remark.
+/// True if anything changed.
 bool resolveLoopChoices(llvm::Module &M, llvm::SmallPtrSetImpl<llvm::Function *> &PutBack);
 
 } // namespace fastpow

@@ -6,6 +6,7 @@
 //===----------------------------------------------------------------------===//
 
 #include "Lowering.h"
+#include "CallCost.h"
 #include "ColdCalls.h"
 #include "LoopChoice.h"
 #include "SharedSequences.h"
@@ -344,11 +345,10 @@ LoweringCost loweringCost(const PowCall &P, const Plan &Pl,
 /// Why a choice puts the call back (LoopChoice.h).
 static std::string putBackReason(const Plan &Pl) {
   return formatv("the loop did not vectorize, and the scalar sequence would cost {0} "
-                 "against the call's {1} on {2} (reciprocal throughput); it must be "
-                 "predicted at least {3}x faster (min-gain)",
-                 int(std::lround(Pl.FastCost)), int(std::lround(Pl.CallCost)), Pl.CostFamily,
-                 Pl.MinGain)
-      .str();
+                 "against the call's {1} on {2} (reciprocal throughput)",
+                 int(std::lround(Pl.FastCost)), int(std::lround(Pl.CallCost)), Pl.CostFamily)
+             .str() +
+         marginText(Pl.MinGain, Pl.CostCalibrated);
 }
 
 static constexpr const char *ColdCallKind = "fastpow.cold";
@@ -359,7 +359,7 @@ void markColdCall(CallInst &CI) {
 
 bool isColdCall(const CallInst &CI) { return CI.getMetadata(ColdCallKind); }
 
-void lowerPow(const PowCall &P, const Plan &Pl, bool InLoop) {
+CallInst *lowerPow(const PowCall &P, const Plan &Pl, bool InLoop) {
   CallInst *CI = P.Call;
   // InstSimplify folds what the facts and a constant exponent settle (a
   // select on a known condition, x & ~0, ...); what is left unused after
@@ -381,13 +381,14 @@ void lowerPow(const PowCall &P, const Plan &Pl, bool InLoop) {
   // A shared helper holds the guard too: at the call site it is one call.
   if (!Pl.guarded() || Pl.Shared) {
     Value *Result = Pl.Shared ? emitSharedSequence(B, P, Pl) : emitFastPath(B, P, Pl);
+    CallInst *Choice = nullptr;
     if (Pl.OnlyIfVectorized)
-      Result = wrapLoopChoice(B, *CI, Result, putBackReason(Pl));
+      Result = Choice = wrapLoopChoice(B, *CI, Result, putBackReason(Pl));
     if (is_contained(Emitted, Result)) // Not x itself, for x^1.
       Result->takeName(CI);
     CI->replaceAllUsesWith(Result);
     CI->eraseFromParent();
-    return;
+    return Choice;
   }
 
   // Head: the check; Then: the fast path; Else: the original call, cold.
@@ -412,12 +413,13 @@ void lowerPow(const PowCall &P, const Plan &Pl, bool InLoop) {
   Phi->addIncoming(Fast, ThenTerm->getParent());
   Phi->addIncoming(CI, ElseTerm->getParent());
   Phi->takeName(CI);
-  if (Pl.OnlyIfVectorized) {
-    B.SetInsertPoint(Tail, Tail->getFirstInsertionPt());
-    B.SetCurrentDebugLocation(CI->getDebugLoc()); // The call's, not the next one's.
-    Value *Choice = wrapLoopChoice(B, *CI, Phi, putBackReason(Pl));
-    Phi->replaceUsesWithIf(Choice, [&](Use &U) { return U.getUser() != Choice; });
-  }
+  if (!Pl.OnlyIfVectorized)
+    return nullptr;
+  B.SetInsertPoint(Tail, Tail->getFirstInsertionPt());
+  B.SetCurrentDebugLocation(CI->getDebugLoc()); // The call's, not the next one's.
+  CallInst *Choice = wrapLoopChoice(B, *CI, Phi, putBackReason(Pl));
+  Phi->replaceUsesWithIf(Choice, [&](Use &U) { return U.getUser() != Choice; });
+  return Choice;
 }
 
 } // namespace fastpow

@@ -41,8 +41,9 @@ LaneChecks emitLaneChecks(llvm::IRBuilderBase &B, const PowCall &P, const Plan &
 
 /// Replaces \p P's call as \p Pl says (splitting its block for a guard) and
 /// erases it, unless a guard keeps it on the cold path. A cold call \p InLoop
-/// is marked for fastpow-widen-cold.
-void lowerPow(const PowCall &P, const Plan &Pl, bool InLoop);
+/// is marked for fastpow-widen-cold. Returns the loop choice the value goes
+/// through (Plan::OnlyIfVectorized), or null.
+llvm::CallInst *lowerPow(const PowCall &P, const Plan &Pl, bool InLoop);
 
 /// The cold path of a guard keeps the original call, marked so that later
 /// runs of the pass leave it be.

@@ -64,9 +64,10 @@ struct Plan {
   // of dependent latencies, against the library call's.
   double FastLatency = 0, CallLatency = 0;
   bool LatencyCosted = false;
-  /// The margin the cost model asked for, and the CPU family whose call
-  /// cost it used (CallCost.h).
+  /// The margin the cost model asked for, whether the CPU family whose call
+  /// cost it used is calibrated by timing, and that family (CallCost.h).
   double MinGain = 1;
+  bool CostCalibrated = true;
   const char *CostFamily = "";
   /// A scalar call in a loop whose sequence pays only once the loop
   /// vectorizes: kept where the vectorizer widens it, and the call put back

@@ -307,6 +307,7 @@ Decision planWithRung(const PowCall &P, Plan Pl, FPRange Base,
 /// What the cost model weighs a candidate against.
 struct CostContext {
   bool InLoop = false;
+  StringRef ScalarLoop; // Why the loop surely stays scalar, if it does.
   bool Enforce = true;  // The cost model is on.
   bool Defer = false;   // Loop choices are resolved after the vectorizer.
   bool LeaveChoices = false; // ... by a later run of the pass.
@@ -342,15 +343,11 @@ static Decision costed(const PowCall &P, Plan Pl, const TargetTransformInfo &TTI
                            "replacement is " + std::to_string(Pl.Instructions) +
                                " instructions against one call");
   // An uncalibrated family's scalar figures carry the model's known error.
-  double ScalarGain = scalarMinGain(Row, Ctx.MinGain);
+  double ScalarGain = scalarMinGain(Row.Calibrated, Ctx.MinGain);
   bool ScalarPays = Pl.FastCost * ScalarGain <= Pl.CallCost && !F.hasOptSize();
-  std::string Margin = formatv("; it must be predicted at least {0}x faster (min-gain)", number(Ctx.MinGain));
-  std::string ScalarMargin =
-      Row.Calibrated ? Margin
-                     : formatv("; it must be predicted at least {0:F2}x faster (min-gain {1} times "
-                               "{2:F2}, the model's worst error, on a family not calibrated by timing)",
-                               ScalarGain, number(Ctx.MinGain), UncalibratedModelError)
-                           .str();
+  Pl.CostCalibrated = Row.Calibrated;
+  std::string Margin = marginText(Ctx.MinGain, /*Calibrated=*/true);
+  std::string ScalarMargin = marginText(Ctx.MinGain, Row.Calibrated);
   auto NotCheaper = [&](const std::string &PerLane) {
     return Decision::leave("NotCheaper", "the replacement would cost " + costText(Pl.FastCost) +
                                              PerLane + " against the call's " +
@@ -358,6 +355,12 @@ static Decision costed(const PowCall &P, Plan Pl, const TargetTransformInfo &TTI
                                              " (reciprocal throughput)" +
                                              (PerLane.empty() ? ScalarMargin : Margin));
   };
+  if (Ctx.InLoop && Lanes == 1 && !ScalarPays && !Ctx.ScalarLoop.empty())
+    return Decision::leave("NotVectorizable",
+                           Ctx.ScalarLoop.str() + ", and the scalar sequence would cost " +
+                               costText(Pl.FastCost) + " against the call's " +
+                               costText(Pl.CallCost) + " on " + Row.Family +
+                               " (reciprocal throughput)" + ScalarMargin);
   if (Ctx.InLoop && Lanes == 1 && !ScalarPays) {
     // In a loop the sequence is what lets the loop vectorize: per lane of
     // the vector register it costs a fraction.
@@ -408,7 +411,8 @@ static Decision costed(const PowCall &P, Plan Pl, const TargetTransformInfo &TTI
 
 Decision planPow(const PowCall &P, const TargetLibraryInfo &TLI,
                  const TargetTransformInfo &TTI, const SimplifyQuery &SQ,
-                 const FastpowOptions &Opts, bool InLoop, bool OptedIn) {
+                 const FastpowOptions &Opts, bool InLoop, bool OptedIn,
+                 StringRef ScalarLoop) {
   if (const char *Why = whyNotMathPow(P, TLI))
     return Decision::leave("NotMathPow", Why);
 
@@ -430,6 +434,7 @@ Decision planPow(const PowCall &P, const TargetLibraryInfo &TLI,
   Pl.IsDouble = Elt->isDoubleTy();
   CostContext Ctx;
   Ctx.InLoop = InLoop;
+  Ctx.ScalarLoop = ScalarLoop;
   // In a function the user annotated FASTPOW_ENABLE the user has decided:
   // no margin applies unless one is given.
   Ctx.Enforce = Opts.UseCostModel && !(OptedIn && !Opts.MinGain);
@@ -486,12 +491,23 @@ Decision planPow(const PowCall &P, const TargetLibraryInfo &TLI,
     KeepBelowOneExact = Arms.anyBelowOne();
   }
 
-  // Past this point double calls would be computed in single precision.
-  if (Pl.IsDouble && !Opts.AllowDouble && !FMF.approxFunc())
+  // Past this point double calls would be computed in single precision. An
+  // integer exponent would have been a multiply chain in double: say that.
+  if (Pl.IsDouble && !Opts.AllowDouble && !FMF.approxFunc()) {
+    if (S && *S >= 1 && *S < 4294967296.0 && std::floor(*S) == *S &&
+        chainMultiplies(unsigned(*S)) <= Opts.MaxChainMultiplies)
+      return Decision::leave(
+          "DoubleNotAllowed",
+          formatv("a double pow with the integer exponent {0} would become {1} multiplies "
+                  "in double, which round unlike pow; that needs -fast-specular-double "
+                  "(fastpow<double>) or afn on the call",
+                  number(*S), chainMultiplies(unsigned(*S)))
+              .str());
     return Decision::leave(
         "DoubleNotAllowed",
         "double pow is computed in single precision only with "
         "-fast-specular-double (fastpow<double>) or afn on the call");
+  }
 
   FPRange Base = computeFPRange(P.base(), SQ.getWithInstruction(P.Call));
   if (FMF.noNaNs()) // A NaN argument would make the call poison.

@@ -17,10 +17,12 @@ namespace fastpow {
 /// exponent, what do the facts say of the base, and what the policy does
 /// with what they leave open.
 /// \p OptedIn: the function is annotated FASTPOW_ENABLE, so the user, not
-/// the cost model, decides (unless a min-gain is given).
+/// the cost model, decides (unless a min-gain is given). \p ScalarLoop: in
+/// a loop, why the vectorizer surely leaves it (LoopShape.h), or empty.
 Decision planPow(const PowCall &P, const llvm::TargetLibraryInfo &TLI,
                  const llvm::TargetTransformInfo &TTI, const llvm::SimplifyQuery &SQ,
-                 const FastpowOptions &Opts, bool InLoop, bool OptedIn);
+                 const FastpowOptions &Opts, bool InLoop, bool OptedIn,
+                 llvm::StringRef ScalarLoop = "");
 
 } // namespace fastpow
 

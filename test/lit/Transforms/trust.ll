@@ -72,7 +72,7 @@ define float @powi_vector_exponent(float %x, <4 x i32> %n) {
 
 ; A double chain rounds: like every double rewrite it needs permission
 ; (double, or afn on the call); x^2 = x * x is exact and always taken.
-; NODOUBLE-REMARK: left 'pow' alone: double pow is computed in single precision only with -fast-specular-double
+; NODOUBLE-REMARK: left 'pow' alone: a double pow with the integer exponent 3 would become 2 multiplies in double, which round unlike pow; that needs -fast-specular-double (fastpow<double>) or afn on the call
 ; NODOUBLE-LABEL: @double_cube(
 ; NODOUBLE:       call double @pow(double %x, double 3.000000e+00)
 ; NODOUBLE:       fmul double %x, %x

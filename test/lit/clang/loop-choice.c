@@ -7,9 +7,15 @@
 // RUN: %clang-fastpow -O2 -mllvm -fast-specular -mllvm -fast-specular-inline-sites=0 -Rpass=fastpow -Rpass-missed=fastpow -S -emit-llvm -o %t.vec.ll %s 2>%t.vec.remarks
 // RUN: FileCheck %s --check-prefix=VEC < %t.vec.ll
 // RUN: FileCheck %s --check-prefix=VEC-REMARK < %t.vec.remarks
-// RUN: %clang-fastpow -O2 -fno-vectorize -fno-slp-vectorize -mllvm -fast-specular -Rpass-missed=fastpow -S -emit-llvm -o %t.novec.ll %s 2>%t.novec.remarks
+// RUN: FileCheck %s --check-prefix=VEC-SCALAR < %t.vec.remarks
+// RUN: %clang-fastpow -O2 -fno-vectorize -fno-slp-vectorize -mllvm -fast-specular -Rpass=fastpow -Rpass-missed=fastpow -S -emit-llvm -o %t.novec.ll %s 2>%t.novec.remarks
 // RUN: FileCheck %s --check-prefix=NOVEC < %t.novec.ll
 // RUN: FileCheck %s --check-prefix=NOVEC-REMARK < %t.novec.remarks
+// One final remark per call, kept or put back, never both:
+// RUN: FileCheck %s --check-prefix=ONE < %t.vec.remarks
+// RUN: FileCheck %s --check-prefix=ONE < %t.novec.remarks
+// ONE-COUNT-4: remark:
+// ONE-NOT:     remark:
 // RUN: %clang-fastpow -Os -mllvm -fast-specular -S -emit-llvm -o - %s | FileCheck %s --check-prefix=OS
 // Nothing of the choice reaches code generation.
 // RUN: %clang-fastpow -O2 -mllvm -fast-specular -S -o - %s | FileCheck %s --check-prefix=ASM
@@ -22,7 +28,7 @@ static inline float clamp01(float x) { return fmaxf(fminf(x, 1.f), 0.f); }
 // VEC-LABEL: define {{.*}} @clamped(
 // VEC:       call <4 x float> @fastpow.seq.powf.{{[0-9A-F]+}}.N4(
 // VEC-NOT:   fastpow.choice
-// VEC-REMARK: loop-choice.c:[[@LINE+11]]:14: remark: replaced 'powf' (lowering inline-fmul, exponent 6.35{{.*}}; kept only where the loop vectorizes
+// VEC-REMARK: loop-choice.c:[[@LINE+11]]:14: remark: replaced 'powf' (lowering inline-fmul, exponent 6.35{{.*}}; the loop vectorized, and per vector lane the sequence costs a fraction of that: kept in its vector body and its remainder
 // NOVEC-LABEL: define {{.*}} @clamped(
 // NOVEC:     call float @powf(
 // At -Os the vectorizer leaves a loop that would need a scalar remainder.
@@ -46,9 +52,11 @@ void below_only(float *restrict out, const float *restrict in, int n) {
     out[i] = powf(fmaxf(in[i], 0.f), 23.7f);
 }
 
+// A float sum in C's order stays scalar on x86 (no ordered reductions):
+// seen before anything is emitted (LoopShape.h), so no choice is made.
 // VEC-LABEL: define {{.*}} @reduction(
 // VEC:       call float @powf(
-// VEC-REMARK: loop-choice.c:[[@LINE+4]]:12: remark: left 'powf' alone: the loop did not vectorize
+// VEC-SCALAR: loop-choice.c:[[@LINE+4]]:12: remark: left 'powf' alone: the loop sums floats in C's order (no reassociation), which the vectorizer keeps scalar on this target, and the scalar sequence would cost {{[0-9]+}} against the call's 38
 float reduction(const float *restrict in, int n) {
   float acc = 0.f;
   for (int i = 0; i < n; ++i)
