@@ -11,7 +11,9 @@ add_library(Fastpow MODULE
   LoopChoice.cpp
   LoopShape.cpp
   Lowering.cpp
+  Marks.cpp
   Options.cpp
+  Placement.cpp
   Planner.cpp
   Plugin.cpp
   PowCall.cpp

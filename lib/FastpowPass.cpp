@@ -7,7 +7,8 @@
 #include "FastpowPass.h"
 #include "Compat.h"
 #include "FunctionOptIn.h"
-#include "Lowering.h"
+#include "Marks.h"
+#include "Placement.h"
 #include "Planner.h"
 #include "PowCall.h"
 #include "LoopChoice.h"
@@ -298,7 +299,7 @@ PreservedAnalyses FastpowPass::run(Function &F, FunctionAnalysisManager &FAM) {
   bool ChangedCFG = false;
   for (const Lowering &L : Lowerings) {
     ChangedCFG |= L.Pl.guarded();
-    if (CallInst *Choice = lowerPow(L.P, L.Pl, L.InLoop); Choice && !L.TakenRemark.empty())
+    if (CallInst *Choice = placePow(L.P, L.Pl, L.InLoop); Choice && !L.TakenRemark.empty())
       setTakenRemark(*Choice, L.TakenRemark);
   }
   bool Changed = !Lowerings.empty();

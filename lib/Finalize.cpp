@@ -1,6 +1,7 @@
 //===- lib/Finalize.cpp - fastpow's last pass in the pipeline --------------===//
 
 #include "Finalize.h"
+#include "Marks.h"
 #include "XFastpowInsn.h"
 #include "GPULibrary.h"
 #include "ColdCalls.h"
@@ -25,8 +26,6 @@ using namespace llvm;
 namespace fastpow {
 namespace {
 
-constexpr const char *EmittedKind = "fastpow.emitted";
-
 /// A scalar integer min/max as the compare and select it stands for.
 SelectInst *expandMinMax(MinMaxIntrinsic &MM) {
   IRBuilder<> B(&MM);
@@ -44,11 +43,9 @@ SelectInst *expandMinMax(MinMaxIntrinsic &MM) {
 bool keepLoopsBranchFree(Function &F, LoopInfo &LI) {
   SmallPtrSet<Loop *, 4> Loops;
   for (Instruction &I : instructions(F))
-    if (I.getMetadata(EmittedKind)) {
-      I.setMetadata(EmittedKind, nullptr);
+    if (takeEmittedMark(I))
       if (Loop *L = LI.getLoopFor(I.getParent()); L && L->isInnermost())
         Loops.insert(L);
-    }
   MDNode *Unpredictable = MDNode::get(F.getContext(), {});
   bool Changed = false;
   for (Loop *L : Loops)
@@ -68,10 +65,6 @@ bool keepLoopsBranchFree(Function &F, LoopInfo &LI) {
 }
 
 } // namespace
-
-void markEmitted(Instruction &I) {
-  I.setMetadata(EmittedKind, MDNode::get(I.getContext(), {}));
-}
 
 PreservedAnalyses FastpowFinalizePass::run(Module &M, ModuleAnalysisManager &MAM) {
   // Choices first: a call put back takes its guard's cold call with it.

@@ -26,9 +26,6 @@ class Instruction;
 
 namespace fastpow {
 
-/// Tags an instruction of the emitted sequence, for fastpow-finalize.
-void markEmitted(llvm::Instruction &I);
-
 class FastpowFinalizePass : public llvm::PassInfoMixin<FastpowFinalizePass> {
 public:
   /// \p UnrollLevel: the pipeline's speed-up level (2 or 3; 0 in opt's

@@ -11,7 +11,7 @@
 #ifndef FASTPOW_IRBUILDEROPS_H
 #define FASTPOW_IRBUILDEROPS_H
 
-#include "Finalize.h"
+#include "Marks.h"
 
 #include "llvm/IR/Constants.h"
 #include "llvm/IR/DerivedTypes.h"

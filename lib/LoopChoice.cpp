@@ -1,7 +1,7 @@
 //===- lib/LoopChoice.cpp - Sequences that pay only vectorized -------------===//
 
 #include "LoopChoice.h"
-#include "Lowering.h"
+#include "Marks.h"
 #include "Remarks.h"
 #include "VectorVariants.h"
 

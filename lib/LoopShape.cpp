@@ -66,10 +66,16 @@ std::string whyLoopStaysScalar(Loop &L, const CallInst &Pow, const TargetLibrary
              "', which the vectorizer cannot widen";
     }
   // A float reduction that must keep C's order vectorizes only where the
-  // target reduces in order (AArch64's fadda, RVV's vfredosum).
+  // target reduces in order (AArch64's fadda, RVV's vfredosum). The
+  // reduction analysis needs a preheader and one latch, as the vectorizer
+  // has them; before LoopSimplify (the early run) a loop may lack them, and
+  // it is not asked (it once crashed on such a loop: loop-shape-recurrence.c).
+  if (!L.getLoopPreheader() || !L.getLoopLatch())
+    return "";
   for (PHINode &Phi : L.getHeader()->phis()) {
     RecurrenceDescriptor Red;
-    if (RecurrenceDescriptor::isReductionPHI(&Phi, &L, Red) && Red.getExactFPMathInst() &&
+    if (Phi.getType()->isFloatingPointTy() &&
+        RecurrenceDescriptor::isReductionPHI(&Phi, &L, Red) && Red.getExactFPMathInst() &&
         !(TTI.enableOrderedReductions() && Red.isOrdered()))
       return "the loop sums floats in C's order (no reassociation), which the vectorizer "
              "keeps scalar on this target";

@@ -6,10 +6,7 @@
 //===----------------------------------------------------------------------===//
 
 #include "Lowering.h"
-#include "CallCost.h"
-#include "ColdCalls.h"
-#include "LoopChoice.h"
-#include "SharedSequences.h"
+#include "Marks.h"
 #include "XFastpowInsn.h"
 #include "Compat.h"
 #include "IRBuilderOps.h"
@@ -19,7 +16,6 @@
 #include "fastpow/XFastpow.h"
 
 #include "llvm/ADT/DenseMap.h"
-#include "llvm/ADT/ScopeExit.h"
 #include "llvm/Analysis/InstSimplifyFolder.h"
 #include "llvm/IR/IRBuilder.h"
 #include "llvm/IR/Instructions.h"
@@ -342,56 +338,37 @@ LoweringCost loweringCost(const PowCall &P, const Plan &Pl,
   return Cost;
 }
 
-/// Why a choice puts the call back (LoopChoice.h).
-static std::string putBackReason(const Plan &Pl) {
-  return formatv("the loop did not vectorize, and the scalar sequence would cost {0} "
-                 "against the call's {1} on {2} (reciprocal throughput)",
-                 int(std::lround(Pl.FastCost)), int(std::lround(Pl.CallCost)), Pl.CostFamily)
-             .str() +
-         marginText(Pl.MinGain, Pl.CostCalibrated);
-}
-
-static constexpr const char *ColdCallKind = "fastpow.cold";
-
-void markColdCall(CallInst &CI) {
-  CI.setMetadata(ColdCallKind, MDNode::get(CI.getContext(), {}));
-}
-
-bool isColdCall(const CallInst &CI) { return CI.getMetadata(ColdCallKind); }
-
-CallInst *lowerPow(const PowCall &P, const Plan &Pl, bool InLoop) {
-  CallInst *CI = P.Call;
+SiteEmitter::SiteEmitter(const PowCall &P, const Plan &Pl)
+    : P(P), Pl(Pl),
+      B(P.Call->getContext(), InstSimplifyFolder(P.Call->getDataLayout()),
+        IRBuilderCallbackInserter([this](Instruction *I) { Emitted.push_back(I); })) {
   // InstSimplify folds what the facts and a constant exponent settle (a
   // select on a known condition, x & ~0, ...); what is left unused after
-  // that is deleted below, so only the pieces the site needs remain.
-  SmallVector<Instruction *, 64> Emitted;
-  IRBuilder<InstSimplifyFolder, IRBuilderCallbackInserter> B(
-      CI->getContext(), InstSimplifyFolder(CI->getDataLayout()),
-      IRBuilderCallbackInserter([&](Instruction *I) { Emitted.push_back(I); }));
-  B.SetInsertPoint(CI); // Every emitted instruction takes the call's location.
+  // that is deleted at the end, so only the pieces the site needs remain.
+  B.SetInsertPoint(P.Call); // Every emitted instruction takes the call's location.
   if (Pl.usesInstruction())
-    referenceEmulation(*CI->getModule());
-  auto DeleteUnused = compat::scopeExit([&] {
-    for (Instruction *I : reverse(Emitted)) {
-      if (isInstructionTriviallyDead(I))
-        I->eraseFromParent();
-    }
-  });
+    referenceEmulation(*P.Call->getModule());
+}
 
-  // A shared helper holds the guard too: at the call site it is one call.
-  if (!Pl.guarded() || Pl.Shared) {
-    Value *Result = Pl.Shared ? emitSharedSequence(B, P, Pl) : emitFastPath(B, P, Pl);
-    CallInst *Choice = nullptr;
-    if (Pl.OnlyIfVectorized)
-      Result = Choice = wrapLoopChoice(B, *CI, Result, putBackReason(Pl));
-    if (is_contained(Emitted, Result)) // Not x itself, for x^1.
-      Result->takeName(CI);
-    CI->replaceAllUsesWith(Result);
-    CI->eraseFromParent();
-    return Choice;
-  }
+SiteEmitter::~SiteEmitter() {
+  for (Instruction *I : reverse(Emitted))
+    if (isInstructionTriviallyDead(I))
+      I->eraseFromParent();
+}
 
+Value *SiteEmitter::fastPath() { return emitFastPath(B, P, Pl); }
+
+void SiteEmitter::replaceCall(Value *V) {
+  CallInst *CI = P.Call;
+  if (is_contained(Emitted, V)) // Not x itself, for x^1.
+    V->takeName(CI);
+  CI->replaceAllUsesWith(V);
+  CI->eraseFromParent();
+}
+
+PHINode *SiteEmitter::guard() {
   // Head: the check; Then: the fast path; Else: the original call, cold.
+  CallInst *CI = P.Call;
   Value *InDomain = emitGuardCondition(B, P, Pl);
   MDNode *Weights = MDBuilder(CI->getContext()).createBranchWeights(1u << 20, 1);
   Instruction *ThenTerm, *ElseTerm;
@@ -402,8 +379,6 @@ CallInst *lowerPow(const PowCall &P, const Plan &Pl, bool InLoop) {
   ElseTerm->getParent()->setName("fastpow.libcall");
   CI->moveBefore(*ElseTerm->getParent(), ElseTerm->getIterator());
   markColdCall(*CI);
-  if (InLoop)
-    markWidenable(*CI);
 
   B.SetInsertPoint(ThenTerm);
   Value *Fast = emitFastPath(B, P, Pl);
@@ -413,13 +388,15 @@ CallInst *lowerPow(const PowCall &P, const Plan &Pl, bool InLoop) {
   Phi->addIncoming(Fast, ThenTerm->getParent());
   Phi->addIncoming(CI, ElseTerm->getParent());
   Phi->takeName(CI);
-  if (!Pl.OnlyIfVectorized)
-    return nullptr;
-  B.SetInsertPoint(Tail, Tail->getFirstInsertionPt());
-  B.SetCurrentDebugLocation(CI->getDebugLoc()); // The call's, not the next one's.
-  CallInst *Choice = wrapLoopChoice(B, *CI, Phi, putBackReason(Pl));
-  Phi->replaceUsesWithIf(Choice, [&](Use &U) { return U.getUser() != Choice; });
-  return Choice;
+  return Phi;
+}
+
+void emitInPlace(const PowCall &P, const Plan &Pl) {
+  SiteEmitter E(P, Pl);
+  if (Pl.guarded())
+    E.guard();
+  else
+    E.replaceCall(E.fastPath());
 }
 
 } // namespace fastpow

@@ -8,6 +8,8 @@
 
 #include "llvm/ADT/APFloat.h"
 #include "llvm/Analysis/TargetTransformInfo.h"
+#include "llvm/ADT/SmallVector.h"
+#include "llvm/Analysis/InstSimplifyFolder.h"
 #include "llvm/IR/IRBuilder.h"
 
 namespace fastpow {
@@ -39,16 +41,38 @@ struct LaneChecks {
 };
 LaneChecks emitLaneChecks(llvm::IRBuilderBase &B, const PowCall &P, const Plan &Pl);
 
-/// Replaces \p P's call as \p Pl says (splitting its block for a guard) and
-/// erases it, unless a guard keeps it on the cold path. A cold call \p InLoop
-/// is marked for fastpow-widen-cold. Returns the loop choice the value goes
-/// through (Plan::OnlyIfVectorized), or null.
-llvm::CallInst *lowerPow(const PowCall &P, const Plan &Pl, bool InLoop);
+/// The code of one call site, emitted where the call is: every instruction
+/// takes the call's location and folds through InstSimplify, and those left
+/// unused are deleted when the emitter goes. It knows nothing of where the
+/// site's code is placed (inline, a shared helper, a loop choice):
+/// Placement.h decides and asks it for the pieces.
+class SiteEmitter {
+public:
+  SiteEmitter(const PowCall &P, const Plan &Pl);
+  ~SiteEmitter();
+  SiteEmitter(const SiteEmitter &) = delete;
+  SiteEmitter &operator=(const SiteEmitter &) = delete;
 
-/// The cold path of a guard keeps the original call, marked so that later
-/// runs of the pass leave it be.
-void markColdCall(llvm::CallInst &CI);
-bool isColdCall(const llvm::CallInst &CI);
+  /// At the call; placement's own calls (a helper, a choice) go here too.
+  llvm::IRBuilderBase &builder() { return B; }
+  /// The fast path (no guard) at the builder.
+  llvm::Value *fastPath();
+  /// \p V takes the call's uses (and name, if emitted here); the call goes.
+  void replaceCall(llvm::Value *V);
+  /// Splits the call's block for the guard: the fast path in fastpow.fast,
+  /// the call itself moved to fastpow.libcall (marked cold), and their phi
+  /// in fastpow.join, which takes the call's uses. Returns the phi.
+  llvm::PHINode *guard();
+
+private:
+  const PowCall &P;
+  const Plan &Pl;
+  llvm::SmallVector<llvm::Instruction *, 64> Emitted;
+  llvm::IRBuilder<llvm::InstSimplifyFolder, llvm::IRBuilderCallbackInserter> B;
+};
+
+/// \p Pl's code in place of \p P's call, its guard included.
+void emitInPlace(const PowCall &P, const Plan &Pl);
 
 } // namespace fastpow
 

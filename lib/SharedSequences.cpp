@@ -2,6 +2,7 @@
 
 #include "SharedSequences.h"
 #include "Lowering.h"
+#include "Marks.h"
 #include "VectorVariants.h"
 
 #include "llvm/ADT/SmallPtrSet.h"
@@ -75,7 +76,7 @@ Function *createHelper(const PowCall &P, const Plan &Pl, StringRef Key, StringRe
   Plan Here = Pl;
   Here.OnlyIfVectorized = false;
   Here.Shared = false;
-  lowerPow(*Inner, Here, /*InLoop=*/false);
+  emitInPlace(*Inner, Here);
 
   // Its vector variants, declared; finalize defines those the vectorizer used.
   std::string Mappings = declareVectorVariants(*H, *P.Call->getFunction(), /*Masked=*/false, VariantAttr);
