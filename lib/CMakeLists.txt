@@ -14,6 +14,7 @@ add_library(Fastpow MODULE
   Marks.cpp
   Options.cpp
   Placement.cpp
+  Plan.cpp
   Planner.cpp
   Plugin.cpp
   PowCall.cpp

@@ -271,7 +271,7 @@ PreservedAnalyses FastpowPass::run(Function &F, FunctionAnalysisManager &FAM) {
     Loop *L = LI.getLoopFor(P.Call->getParent());
     bool InLoop = L != nullptr;
     std::string ScalarLoop = L ? whyLoopStaysScalar(*L, *P.Call, TLI, TTI) : "";
-    Decision D = planPow(P, TLI, TTI, SQ, Opts, InLoop, OptedIn, ScalarLoop);
+    Decision D = planPow(P, TLI, TTI, SQ, Opts, InLoop, OptedIn, ScalarLoop, Costs.get());
     if (D.MissedName) {
       if (Opts.ReportMissed) {
         OptimizationRemarkMissed R(DEBUG_TYPE, D.MissedName, userLocation(P.Call),

@@ -4,9 +4,12 @@
 #define FASTPOW_FASTPOWPASS_H
 
 #include "Options.h"
+#include "Planner.h"
 #include "Remarks.h"
 
 #include "llvm/IR/PassManager.h"
+
+#include <memory>
 
 namespace fastpow {
 
@@ -19,7 +22,7 @@ public:
   /// emitted function by function.
   explicit FastpowPass(FastpowOptions Opts = {},
                        std::shared_ptr<RemarkQueue> Shared = nullptr)
-      : Opts(Opts), Shared(std::move(Shared)) {}
+      : Opts(Opts), Shared(std::move(Shared)), Costs(std::make_shared<CostCache>()) {}
   llvm::PreservedAnalyses run(llvm::Function &F,
                               llvm::FunctionAnalysisManager &FAM);
   // Run on optnone functions too, so that leaving them alone is reported.
@@ -28,6 +31,7 @@ public:
 private:
   FastpowOptions Opts;
   std::shared_ptr<RemarkQueue> Shared;
+  std::shared_ptr<CostCache> Costs; // Shared by the pass manager's copies.
 };
 
 } // namespace fastpow

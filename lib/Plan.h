@@ -14,6 +14,7 @@
 #include "llvm/ADT/SmallVector.h"
 #include "llvm/ADT/StringRef.h"
 
+#include <optional>
 #include <string>
 
 namespace fastpow {
@@ -121,6 +122,11 @@ struct Decision {
     return D;
   }
 };
+
+/// The plan as text (a shared helper's attribute, a cost's key), and back:
+/// every field that shapes the emitted code.
+std::string encodePlan(const Plan &Pl);
+std::optional<Plan> decodePlan(llvm::StringRef Text);
 
 } // namespace fastpow
 

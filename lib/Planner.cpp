@@ -306,6 +306,7 @@ Decision planWithRung(const PowCall &P, Plan Pl, FPRange Base,
 
 /// What the cost model weighs a candidate against.
 struct CostContext {
+  CostCache *Costs = nullptr;
   bool InLoop = false;
   StringRef ScalarLoop; // Why the loop surely stays scalar, if it does.
   bool Enforce = true;  // The cost model is on.
@@ -327,7 +328,10 @@ static Decision costed(const PowCall &P, Plan Pl, const TargetTransformInfo &TTI
   unsigned Lanes = 1;
   if (auto *VT = dyn_cast<FixedVectorType>(Ty))
     Lanes = VT->getNumElements();
-  LoweringCost Cost = loweringCost(P, Pl, TTI);
+  auto CostOf = [&](unsigned VF) {
+    return Ctx.Costs ? Ctx.Costs->get(P, Pl, TTI, VF) : loweringCost(P, Pl, TTI, VF);
+  };
+  LoweringCost Cost = CostOf(1);
   const CallCostRow &Row = callCostRow(F);
   Pl.FastCost = Cost.Throughput;
   Pl.Instructions = Cost.Instructions;
@@ -369,7 +373,7 @@ static Decision costed(const PowCall &P, Plan Pl, const TargetTransformInfo &TTI
     unsigned VF = Bits / Ty->getScalarSizeInBits();
     // (The target rungs' units are scalar.)
     double PerLane = VF > 1 && !Pl.row().targetOnly()
-                         ? loweringCost(P, Pl, TTI, VF).Throughput / VF
+                         ? CostOf(VF).Throughput / VF
                          : HUGE_VAL;
     if (PerLane * Ctx.MinGain <= Pl.CallCost) {
       if (Ctx.LeaveChoices)
@@ -409,10 +413,36 @@ static Decision costed(const PowCall &P, Plan Pl, const TargetTransformInfo &TTI
   return Decision::take(Pl);
 }
 
+LoweringCost CostCache::get(const PowCall &P, const Plan &Pl, const TargetTransformInfo &TTI,
+                            unsigned VF) {
+  // A constant base folds part of the code away: costed on its own.
+  if (isa<Constant>(P.base()))
+    return loweringCost(P, Pl, TTI, VF);
+  const Function &F = *P.Call->getFunction();
+  std::string Key;
+  raw_string_ostream OS(Key);
+  OS << encodePlan(Pl) << ";callee=" << P.Name << ";vf=" << VF << ";fmf=";
+  cast<FPMathOperator>(P.Call)->getFastMathFlags().print(OS);
+  OS << ";type=";
+  P.Call->getType()->print(OS);
+  OS << ";s=";
+  P.exponent()->getType()->print(OS);
+  OS << ";triple=" << compat::targetTriple(*F.getParent()).str();
+  // What TargetTransformInfo reads of the function.
+  for (const char *Kind : {"target-cpu", "target-features", "tune-cpu",
+                           "prefer-vector-width", "min-legal-vector-width"})
+    OS << ";" << F.getFnAttribute(Kind).getValueAsString();
+  OS.flush();
+  auto [It, New] = Rows.try_emplace(Key);
+  if (New)
+    It->second = loweringCost(P, Pl, TTI, VF);
+  return It->second;
+}
+
 Decision planPow(const PowCall &P, const TargetLibraryInfo &TLI,
                  const TargetTransformInfo &TTI, const SimplifyQuery &SQ,
                  const FastpowOptions &Opts, bool InLoop, bool OptedIn,
-                 StringRef ScalarLoop) {
+                 StringRef ScalarLoop, CostCache *Costs) {
   if (const char *Why = whyNotMathPow(P, TLI))
     return Decision::leave("NotMathPow", Why);
 
@@ -435,6 +465,7 @@ Decision planPow(const PowCall &P, const TargetLibraryInfo &TLI,
   CostContext Ctx;
   Ctx.InLoop = InLoop;
   Ctx.ScalarLoop = ScalarLoop;
+  Ctx.Costs = Costs;
   // In a function the user annotated FASTPOW_ENABLE the user has decided:
   // no margin applies unless one is given.
   Ctx.Enforce = Opts.UseCostModel && !(OptedIn && !Opts.MinGain);

@@ -21,7 +21,6 @@
 #include "llvm/Transforms/Utils/Cloning.h"
 #include "llvm/Transforms/Utils/ModuleUtils.h"
 
-#include <initializer_list>
 
 using namespace llvm;
 
@@ -32,8 +31,6 @@ constexpr const char *PlanAttr = "fastpow-plan";       // On the scalar helper.
 constexpr const char *KeyAttr = "fastpow-shared";      // The helper's key.
 constexpr const char *MappingAttr = "fastpow-variants"; // Its VFABI mappings.
 constexpr const char *VariantAttr = "fastpow-shared-variant"; // = helper name
-
-char bit(bool B) { return B ? '1' : '0'; }
 
 /// The scalar helper's cold call (the original callee, on its arguments).
 CallInst *coldCallOf(Function &H) {
@@ -221,77 +218,6 @@ bool defineVariant(Function &V, Function &H) {
 }
 
 } // namespace
-
-std::string encodePlan(const Plan &Pl) {
-  const SiteFacts &F = Pl.Facts;
-  SmallString<96> Text;
-  raw_svector_ostream OS(Text);
-  OS << "how=" << int(Pl.How) << ";double=" << bit(Pl.IsDouble)
-     << ";const=" << bit(Pl.ExponentIsConstant) << ";s=" << format("%a", Pl.Exponent)
-     << ";fixed=" << Pl.Fixed << ";chain=" << Pl.ChainN << ";rung=" << int(Pl.Rung)
-     << ";wide=" << bit(Pl.Wide) << ";fused=" << bit(Pl.Fused) << ";guard=" << bit(Pl.GuardLow) << bit(Pl.GuardHigh)
-     << bit(Pl.GuardNaN) << bit(Pl.GuardExponent) << bit(Pl.GuardExponentAtLeastOne)
-     << ";facts=" << bit(F.BaseMayBeNegative) << bit(F.BaseMayBeAboveOne)
-     << bit(F.BaseMayBeNaN) << bit(F.BaseMayBeSubnormal) << bit(F.BaseMayBeZero)
-     << bit(F.BaseMayBeOne) << bit(F.ExponentMayBeZero);
-  return std::string(Text);
-}
-
-std::optional<Plan> decodePlan(StringRef Text) {
-  Plan Pl;
-  auto Bits = [](StringRef V, std::initializer_list<bool *> List) {
-    SmallVector<bool *, 8> Out(List);
-    if (V.size() != Out.size() || V.find_first_not_of("01") != StringRef::npos)
-      return false;
-    for (size_t I = 0; I < Out.size(); ++I)
-      *Out[I] = V[I] == '1';
-    return true;
-  };
-  SiteFacts &F = Pl.Facts;
-  unsigned Fields = 0;
-  while (!Text.empty()) {
-    auto [Field, Rest] = Text.split(';');
-    Text = Rest;
-    auto [K, V] = Field.split('=');
-    unsigned N;
-    bool Ok = true;
-    if (K == "how")
-      Ok = !V.getAsInteger(10, N) && N <= unsigned(Strategy::Total) && (Pl.How = Strategy(N), true);
-    else if (K == "double")
-      Ok = Bits(V, {&Pl.IsDouble});
-    else if (K == "const")
-      Ok = Bits(V, {&Pl.ExponentIsConstant});
-    else if (K == "s")
-      Ok = !V.getAsDouble(Pl.Exponent);
-    else if (K == "fixed")
-      Ok = !V.getAsInteger(10, Pl.Fixed);
-    else if (K == "chain")
-      Ok = !V.getAsInteger(10, Pl.ChainN);
-    else if (K == "rung")
-      // Vector variants: never a target rung, whose units are scalar.
-      Ok = !V.getAsInteger(10, N) && N < NumRungs && !Rungs[N].targetOnly() &&
-           (Pl.Rung = RungId(N), true);
-    else if (K == "wide")
-      Ok = Bits(V, {&Pl.Wide});
-    else if (K == "fused")
-      Ok = Bits(V, {&Pl.Fused});
-    else if (K == "guard")
-      Ok = Bits(V, {&Pl.GuardLow, &Pl.GuardHigh, &Pl.GuardNaN, &Pl.GuardExponent,
-                    &Pl.GuardExponentAtLeastOne});
-    else if (K == "facts")
-      Ok = Bits(V, {&F.BaseMayBeNegative, &F.BaseMayBeAboveOne, &F.BaseMayBeNaN,
-                    &F.BaseMayBeSubnormal, &F.BaseMayBeZero, &F.BaseMayBeOne,
-                    &F.ExponentMayBeZero});
-    else
-      Ok = false;
-    if (!Ok)
-      return std::nullopt;
-    ++Fields;
-  }
-  if (Fields != 11)
-    return std::nullopt;
-  return Pl;
-}
 
 Value *emitSharedSequence(IRBuilderBase &B, const PowCall &P, const Plan &Pl) {
   Module &M = *P.Call->getModule();

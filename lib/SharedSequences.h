@@ -41,10 +41,6 @@ class Value;
 
 namespace fastpow {
 
-/// The plan as text (a function attribute), and back.
-std::string encodePlan(const Plan &Pl);
-std::optional<Plan> decodePlan(llvm::StringRef Text);
-
 /// A call, at \p B, of the module's helper for \p Pl (created on first use)
 /// on \p P's operands.
 llvm::Value *emitSharedSequence(llvm::IRBuilderBase &B, const PowCall &P, const Plan &Pl);
