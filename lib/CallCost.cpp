@@ -3,6 +3,7 @@
 #include "CallCost.h"
 #include "Compat.h"
 
+#include "llvm/ADT/ArrayRef.h"
 #include "llvm/ADT/StringSwitch.h"
 #include "llvm/IR/Function.h"
 #include "llvm/IR/Module.h"
@@ -55,28 +56,41 @@ const CallCostRow AnyRISCV64{"riscv64 (any core)", 63, 63, false, "spacemit-x60"
 // No measurement on other targets: the figures of the first calibration.
 const CallCostRow Generic{"generic", 56, 55, true, "", 0, 0};
 
-const CallCostRow *aarch64Row(StringRef CPU) {
-  return StringSwitch<const CallCostRow *>(CPU)
-      .Case("neoverse-n1", &NeoverseN1)
-      .Cases("neoverse-n2", "neoverse-n3", "neoverse-512tvb", &NeoverseN2)
-      .Case("neoverse-v1", &NeoverseV1)
-      .Cases("neoverse-v2", "neoverse-v3", "neoverse-v3ae", "grace", &NeoverseV2)
-      .StartsWith("apple-", &Apple)
-      .Cases("cortex-a76", "cortex-a76ae", "cortex-a77", "cortex-a78", "cortex-a78c", &CortexA76)
-      .Cases("cortex-x1", "cortex-x1c", "ampere1", "ampere1a", "ampere1b", &CortexA76)
-      .Cases("cortex-a55", "cortex-a53", "cortex-a35", &CortexA55)
-      .Cases("cortex-a510", "cortex-a520", "cortex-a520ae", &CortexA510)
-      .Case("a64fx", &A64FX)
-      .Default(nullptr);
-}
+/// Each core name (a trailing '*': any name it begins) and its family's row.
+struct CoreFamily {
+  const char *Name;
+  const CallCostRow *Row;
+};
 
-const CallCostRow *riscv64Row(StringRef CPU) {
-  return StringSwitch<const CallCostRow *>(CPU)
-      .Cases("sifive-u74", "sifive-u54", "sifive-s76", "sifive-s54", &SiFiveU74)
-      .StartsWith("sifive-p", &SiFiveP670)
-      .Case("sifive-x280", &SiFiveX280)
-      .Case("spacemit-x60", &SpacemitX60)
-      .Default(nullptr);
+const CoreFamily AArch64Cores[] = {
+    {"neoverse-n1", &NeoverseN1},  {"neoverse-n2", &NeoverseN2},
+    {"neoverse-n3", &NeoverseN2},  {"neoverse-512tvb", &NeoverseN2},
+    {"neoverse-v1", &NeoverseV1},  {"neoverse-v2", &NeoverseV2},
+    {"neoverse-v3", &NeoverseV2},  {"neoverse-v3ae", &NeoverseV2},
+    {"grace", &NeoverseV2},        {"apple-*", &Apple},
+    {"cortex-a76", &CortexA76},    {"cortex-a76ae", &CortexA76},
+    {"cortex-a77", &CortexA76},    {"cortex-a78", &CortexA76},
+    {"cortex-a78c", &CortexA76},   {"cortex-x1", &CortexA76},
+    {"cortex-x1c", &CortexA76},    {"ampere1*", &CortexA76},
+    {"cortex-a55", &CortexA55},    {"cortex-a53", &CortexA55},
+    {"cortex-a35", &CortexA55},    {"cortex-a510", &CortexA510},
+    {"cortex-a520", &CortexA510},  {"cortex-a520ae", &CortexA510},
+    {"a64fx", &A64FX},
+};
+
+const CoreFamily RISCV64Cores[] = {
+    {"sifive-u74", &SiFiveU74},   {"sifive-u54", &SiFiveU74}, {"sifive-s76", &SiFiveU74},
+    {"sifive-s54", &SiFiveU74},   {"sifive-p*", &SiFiveP670}, {"sifive-x280", &SiFiveX280},
+    {"spacemit-x60", &SpacemitX60},
+};
+
+const CallCostRow *familyRow(ArrayRef<CoreFamily> Cores, StringRef CPU) {
+  for (const CoreFamily &C : Cores) {
+    StringRef Name(C.Name);
+    if (Name.consume_back("*") ? CPU.starts_with(Name) : CPU == Name)
+      return C.Row;
+  }
+  return nullptr;
 }
 
 enum class Vendor { AMD, Intel, Unknown };
@@ -119,7 +133,8 @@ const CallCostRow &callCostRow(const Function &F) {
   if (T.isAArch64() || T.isRISCV64()) {
     for (const char *Attr : {"target-cpu", "tune-cpu"}) {
       StringRef CPU = F.getFnAttribute(Attr).getValueAsString();
-      if (const CallCostRow *Row = T.isAArch64() ? aarch64Row(CPU) : riscv64Row(CPU))
+      if (const CallCostRow *Row = T.isAArch64() ? familyRow(AArch64Cores, CPU)
+                                                 : familyRow(RISCV64Cores, CPU))
         return *Row;
     }
     return T.isAArch64() ? AnyAArch64 : AnyRISCV64;
