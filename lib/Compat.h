@@ -8,7 +8,6 @@
 #ifndef FASTPOW_COMPAT_H
 #define FASTPOW_COMPAT_H
 
-#include "llvm/ADT/ScopeExit.h"
 #include "llvm/Analysis/SimplifyQuery.h"
 #include "llvm/Support/InstructionCost.h"
 #include "llvm/Analysis/ValueTracking.h"
@@ -122,16 +121,6 @@ inline void registerOptimizerEarly(llvm::PassBuilder &PB, PhaseCallback Callback
 
 inline void registerOptimizerLast(llvm::PassBuilder &PB, ModuleCallback Callback) {
   PB.registerOptimizerLastEPCallback(ignoringPhase(Callback));
-}
-
-/// Runs \p F at scope exit; LLVM 22 deprecated make_scope_exit for the
-/// scope_exit class, which LLVM 19 keeps in its detail namespace.
-template <typename Callable> auto scopeExit(Callable &&F) {
-#if LLVM_VERSION_MAJOR >= 22
-  return llvm::scope_exit(std::forward<Callable>(F));
-#else
-  return llvm::make_scope_exit(std::forward<Callable>(F));
-#endif
 }
 
 /// An InstructionCost as a number (invalid: infinite); LLVM 22 dropped the

@@ -270,8 +270,9 @@ PreservedAnalyses FastpowPass::run(Function &F, FunctionAnalysisManager &FAM) {
   for (const PowCall &P : Calls) {
     Loop *L = LI.getLoopFor(P.Call->getParent());
     bool InLoop = L != nullptr;
-    std::string ScalarLoop = L ? whyLoopStaysScalar(*L, *P.Call, TLI, TTI) : "";
-    Decision D = planPow(P, TLI, TTI, SQ, Opts, InLoop, OptedIn, ScalarLoop, Costs.get());
+    auto ScalarLoop = [&] { return whyLoopStaysScalar(*L, *P.Call, TLI, TTI); };
+    Decision D = planPow(P, TLI, TTI, SQ, Opts, InLoop, OptedIn,
+                         L ? function_ref<std::string()>(ScalarLoop) : nullptr, Costs.get());
     if (D.MissedName) {
       if (Opts.ReportMissed) {
         OptimizationRemarkMissed R(DEBUG_TYPE, D.MissedName, userLocation(P.Call),

@@ -5,7 +5,6 @@
 #include "Remarks.h"
 #include "VectorVariants.h"
 
-#include "llvm/ADT/DenseMap.h"
 #include "llvm/ADT/SmallPtrSet.h"
 #include "llvm/ADT/SmallVector.h"
 #include "llvm/Analysis/OptimizationRemarkEmitter.h"
@@ -191,8 +190,7 @@ void setTakenRemark(CallInst &Choice, StringRef Text) {
 
 bool resolveLoopChoices(Module &M, SmallPtrSetImpl<Function *> &PutBack) {
   SmallVector<Function *, 8> Wrappers;
-  // Wrappers the vectorizer widened, and one of each one's variant calls.
-  DenseMap<Function *, CallInst *> Widened;
+  SmallPtrSet<Function *, 8> Widened; // Wrappers the vectorizer widened.
   SmallVector<Function *, 16> Variants;
   for (Function &F : M) {
     if (F.hasFnAttribute(ChoiceAttr))
@@ -203,7 +201,7 @@ bool resolveLoopChoices(Module &M, SmallPtrSetImpl<Function *> &PutBack) {
   for (Function *V : Variants) {
     Function *W = M.getFunction(V->getFnAttribute(VariantAttr).getValueAsString());
     for (CallInst *VC : callsTo(*V)) {
-      if (W && Widened.try_emplace(W, VC).second)
+      if (W && Widened.insert(W).second) // One remark a site.
         reportKept(*VC, *W);
       VC->replaceAllUsesWith(VC->getArgOperand(0));
       VC->eraseFromParent();

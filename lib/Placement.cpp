@@ -1,7 +1,6 @@
 //===- lib/Placement.cpp - Where a call's code goes -----------------------===//
 
 #include "Placement.h"
-#include "CallCost.h"
 #include "ColdCalls.h"
 #include "LoopChoice.h"
 #include "Lowering.h"
@@ -9,9 +8,6 @@
 
 #include "llvm/IR/IRBuilder.h"
 #include "llvm/IR/Instructions.h"
-#include "llvm/Support/FormatVariadic.h"
-
-#include <cmath>
 
 using namespace llvm;
 
@@ -19,11 +15,7 @@ namespace fastpow {
 
 /// Why a choice puts the call back (LoopChoice.h).
 static std::string putBackReason(const Plan &Pl) {
-  return formatv("the loop did not vectorize, and the scalar sequence would cost {0} "
-                 "against the call's {1} on {2} (reciprocal throughput)",
-                 int(std::lround(Pl.FastCost)), int(std::lround(Pl.CallCost)), Pl.CostFamily)
-             .str() +
-         marginText(Pl.MinGain, Pl.CostCalibrated);
+  return "the loop did not vectorize, and " + scalarCostText(Pl);
 }
 
 CallInst *placePow(const PowCall &P, const Plan &Pl, bool InLoop) {

@@ -1,12 +1,14 @@
 //===- lib/Plan.cpp - What fastpow will do with one call -------------------===//
 
 #include "Plan.h"
+#include "CallCost.h"
 
 #include "llvm/ADT/SmallString.h"
 #include "llvm/ADT/SmallVector.h"
 #include "llvm/Support/Format.h"
 #include "llvm/Support/raw_ostream.h"
 
+#include <cmath>
 #include <initializer_list>
 
 using namespace llvm;
@@ -14,6 +16,12 @@ using namespace llvm;
 namespace fastpow {
 
 static char bit(bool B) { return B ? '1' : '0'; }
+
+std::string scalarCostText(const Plan &Pl) {
+  return "the scalar sequence would cost " + std::to_string(std::lround(Pl.FastCost)) +
+         " against the call's " + std::to_string(std::lround(Pl.CallCost)) + " on " +
+         Pl.CostFamily + " (reciprocal throughput)" + marginText(Pl.MinGain, Pl.CostCalibrated);
+}
 
 std::string encodePlan(const Plan &Pl) {
   const SiteFacts &F = Pl.Facts;

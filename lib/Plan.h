@@ -123,6 +123,11 @@ struct Decision {
   }
 };
 
+/// "the scalar sequence would cost ... against the call's ... on <family>
+/// (reciprocal throughput); it must be predicted ...": why a costed scalar
+/// call is left (a loop that stays scalar, a choice put back).
+std::string scalarCostText(const Plan &Pl);
+
 /// The plan as text (a shared helper's attribute, a cost's key), and back:
 /// every field that shapes the emitted code.
 std::string encodePlan(const Plan &Pl);

@@ -304,11 +304,18 @@ Decision planWithRung(const PowCall &P, Plan Pl, FPRange Base,
 }
 } // namespace
 
+/// Whether \p S is an integer exponent a multiply chain of at most the
+/// options' length computes.
+static bool chainExponent(double S, const FastpowOptions &Opts) {
+  return S >= 1 && S < 4294967296.0 && std::floor(S) == S &&
+         chainMultiplies(unsigned(S)) <= Opts.MaxChainMultiplies;
+}
+
 /// What the cost model weighs a candidate against.
 struct CostContext {
   CostCache *Costs = nullptr;
   bool InLoop = false;
-  StringRef ScalarLoop; // Why the loop surely stays scalar, if it does.
+  function_ref<std::string()> ScalarLoop; // Why the loop surely stays scalar ("": it may not).
   bool Enforce = true;  // The cost model is on.
   bool Defer = false;   // Loop choices are resolved after the vectorizer.
   bool LeaveChoices = false; // ... by a later run of the pass.
@@ -337,6 +344,7 @@ static Decision costed(const PowCall &P, Plan Pl, const TargetTransformInfo &TTI
   Pl.Instructions = Cost.Instructions;
   Pl.CallCost = libmPowCost(Row, Ty->getScalarType()) * Lanes;
   Pl.MinGain = Ctx.MinGain;
+  Pl.CostCalibrated = Row.Calibrated;
   Pl.CostFamily = Row.Family;
   if (!Ctx.Enforce)
     return Decision::take(Pl);
@@ -349,22 +357,18 @@ static Decision costed(const PowCall &P, Plan Pl, const TargetTransformInfo &TTI
   // An uncalibrated family's scalar figures carry the model's known error.
   double ScalarGain = scalarMinGain(Row.Calibrated, Ctx.MinGain);
   bool ScalarPays = Pl.FastCost * ScalarGain <= Pl.CallCost && !F.hasOptSize();
-  Pl.CostCalibrated = Row.Calibrated;
-  std::string Margin = marginText(Ctx.MinGain, /*Calibrated=*/true);
-  std::string ScalarMargin = marginText(Ctx.MinGain, Row.Calibrated);
+  // Per vector lane the plain margin applies; a scalar call's carries the
+  // family's calibration (marginText).
   auto NotCheaper = [&](const std::string &PerLane) {
-    return Decision::leave("NotCheaper", "the replacement would cost " + costText(Pl.FastCost) +
-                                             PerLane + " against the call's " +
-                                             costText(Pl.CallCost) + " on " + Row.Family +
-                                             " (reciprocal throughput)" +
-                                             (PerLane.empty() ? ScalarMargin : Margin));
+    return Decision::leave("NotCheaper",
+                           "the replacement would cost " + costText(Pl.FastCost) + PerLane +
+                               " against the call's " + costText(Pl.CallCost) + " on " +
+                               Row.Family + " (reciprocal throughput)" +
+                               marginText(Ctx.MinGain, PerLane.empty() ? Row.Calibrated : true));
   };
-  if (Ctx.InLoop && Lanes == 1 && !ScalarPays && !Ctx.ScalarLoop.empty())
-    return Decision::leave("NotVectorizable",
-                           Ctx.ScalarLoop.str() + ", and the scalar sequence would cost " +
-                               costText(Pl.FastCost) + " against the call's " +
-                               costText(Pl.CallCost) + " on " + Row.Family +
-                               " (reciprocal throughput)" + ScalarMargin);
+  if (Ctx.InLoop && Lanes == 1 && !ScalarPays && Ctx.ScalarLoop)
+    if (std::string Why = Ctx.ScalarLoop(); !Why.empty())
+      return Decision::leave("NotVectorizable", Why + ", and " + scalarCostText(Pl));
   if (Ctx.InLoop && Lanes == 1 && !ScalarPays) {
     // In a loop the sequence is what lets the loop vectorize: per lane of
     // the vector register it costs a fraction.
@@ -409,7 +413,7 @@ static Decision costed(const PowCall &P, Plan Pl, const TargetTransformInfo &TTI
     return Decision::leave("NotCheaper", "the replacement's dependent chain would take " +
                                              costText(Pl.FastLatency) + " cycles against the call's " +
                                              costText(Pl.CallLatency) + " on " + Row.Family +
-                                             " (latency)" + ScalarMargin);
+                                             " (latency)" + marginText(Ctx.MinGain, Row.Calibrated));
   return Decision::take(Pl);
 }
 
@@ -442,7 +446,7 @@ LoweringCost CostCache::get(const PowCall &P, const Plan &Pl, const TargetTransf
 Decision planPow(const PowCall &P, const TargetLibraryInfo &TLI,
                  const TargetTransformInfo &TTI, const SimplifyQuery &SQ,
                  const FastpowOptions &Opts, bool InLoop, bool OptedIn,
-                 StringRef ScalarLoop, CostCache *Costs) {
+                 function_ref<std::string()> ScalarLoop, CostCache *Costs) {
   if (const char *Why = whyNotMathPow(P, TLI))
     return Decision::leave("NotMathPow", Why);
 
@@ -487,8 +491,7 @@ Decision planPow(const PowCall &P, const TargetLibraryInfo &TLI,
     // x^1 and x^2 are exact (LLVM itself makes x * x of pow(x, 2)); longer
     // chains round, which double calls allow only with permission.
     bool ChainAllowed = !Pl.IsDouble || *S <= 2 || Opts.AllowDouble || FMF.approxFunc();
-    if (ChainAllowed && *S >= 1 && *S < 4294967296.0 && std::floor(*S) == *S &&
-        chainMultiplies(unsigned(*S)) <= Opts.MaxChainMultiplies) {
+    if (ChainAllowed && chainExponent(*S, Opts)) {
       Pl.How = Strategy::Chain;
       Pl.ChainN = unsigned(*S);
       return Decision::take(Pl);
@@ -525,8 +528,7 @@ Decision planPow(const PowCall &P, const TargetLibraryInfo &TLI,
   // Past this point double calls would be computed in single precision. An
   // integer exponent would have been a multiply chain in double: say that.
   if (Pl.IsDouble && !Opts.AllowDouble && !FMF.approxFunc()) {
-    if (S && *S >= 1 && *S < 4294967296.0 && std::floor(*S) == *S &&
-        chainMultiplies(unsigned(*S)) <= Opts.MaxChainMultiplies)
+    if (S && chainExponent(*S, Opts))
       return Decision::leave(
           "DoubleNotAllowed",
           formatv("a double pow with the integer exponent {0} would become {1} multiplies "

@@ -8,6 +8,7 @@
 #include "Plan.h"
 #include "PowCall.h"
 
+#include "llvm/ADT/STLFunctionalExtras.h"
 #include "llvm/ADT/StringMap.h"
 #include "llvm/Analysis/SimplifyQuery.h"
 #include "llvm/Analysis/TargetTransformInfo.h"
@@ -33,12 +34,14 @@ private:
 /// with what they leave open.
 /// \p OptedIn: the function is annotated FASTPOW_ENABLE, so the user, not
 /// the cost model, decides (unless a min-gain is given). \p ScalarLoop: in
-/// a loop, why the vectorizer surely leaves it (LoopShape.h), or empty.
-/// \p Costs, where given, answers costs already built.
+/// a loop, why the vectorizer surely leaves it (LoopShape.h; asked only where
+/// the answer decides, "" where it may widen it). \p Costs, where given,
+/// answers costs already built.
 Decision planPow(const PowCall &P, const llvm::TargetLibraryInfo &TLI,
                  const llvm::TargetTransformInfo &TTI, const llvm::SimplifyQuery &SQ,
                  const FastpowOptions &Opts, bool InLoop, bool OptedIn,
-                 llvm::StringRef ScalarLoop = "", CostCache *Costs = nullptr);
+                 llvm::function_ref<std::string()> ScalarLoop = {},
+                 CostCache *Costs = nullptr);
 
 } // namespace fastpow
 

@@ -31,32 +31,7 @@ function(fastpow_cross_exec)
   set(out ${CMAKE_CURRENT_BINARY_DIR}/${X_NAME})
   file(MAKE_DIRECTORY ${out})
   set(cc --target=${X_TARGET} ${X_FLAGS})
-  set(cost_off -mllvm -fast-specular -mllvm -fast-specular-cost-model=false)
-  set(budget -mllvm -fast-specular-max-abs-error=0.02)
-  set(objects)
-  macro(kernel name source prefix)
-    fastpow_compile_kernel(OUTPUT ${out}/${name}.o SOURCE ${exec}/${source} PREFIX ${prefix}
-      FLAGS ${cc} ${ARGN})
-    list(APPEND objects ${out}/${name}.o)
-  endmacro()
-  kernel(kernels_fast kernels.c fast -O2 ${cost_off} -mllvm -fast-specular-double
-         -mllvm -fast-specular-variant=fmul)
-  kernel(kernels_std_fast kernels_std.cpp fast -O2 ${cost_off} -mllvm -fast-specular-variant=fmul)
-  foreach(rung paper poly3 poly4 poly5 poly6)
-    kernel(kernels_${rung} kernels.c ${rung} -O2 ${cost_off} -mllvm -fast-specular-double
-           -mllvm -fast-specular-variant=${rung} ${budget})
-    kernel(kernels_std_${rung} kernels_std.cpp ${rung} -O2 ${cost_off}
-           -mllvm -fast-specular-variant=${rung} ${budget})
-  endforeach()
-  kernel(kernels_libm kernels.c libm -O2)
-  kernel(kernels_std_libm kernels_std.cpp libm -O2)
-  kernel(kernels_total_fast kernels_total.c fast -O2 ${cost_off} -mllvm -fast-specular-policy=total)
-  kernel(kernels_choice_vec kernels_choice.c choice_vec -O2 -mllvm -fast-specular)
-  kernel(kernels_choice_scalar kernels_choice.c choice_scalar -O2 -fno-vectorize
-         -fno-slp-vectorize -mllvm -fast-specular)
-  foreach(level O2 O3)
-    kernel(kernels_scope_${level} kernels_scope.c scope_${level} -${level} ${cost_off})
-  endforeach()
+  fastpow_exec_kernels(DIR ${out} OUT objects FLAGS ${cc})
   # The test and the reference: plain clang, no plugin; the reference's
   # float steps without contraction, as runtime/CMakeLists.txt builds it.
   foreach(src ExecTest runtime)

@@ -36,9 +36,9 @@ define <4 x float> @seq(<4 x float> %x) {
   %lo = call <4 x float> @llvm.maxnum.v4f32(<4 x float> %x, <4 x float> zeroinitializer)
   %c = call <4 x float> @llvm.minnum.v4f32(<4 x float> %lo, <4 x float> splat (float 1.0))
   %r = call <4 x float> @llvm.pow.v4f32(<4 x float> %c, <4 x float> splat (float 0x4019666660000000))
-  ret <4 x <float> %r
+  ret <4 x float> %r
 }
-""".replace("<4 x <float>", "<4 x float>")
+"""
 
 TRIPLES = {"x86_64": "x86_64-unknown-linux-gnu", "aarch64": "aarch64-unknown-linux-gnu",
            "riscv64": "riscv64-unknown-linux-gnu"}
@@ -135,13 +135,14 @@ def mca(bindir, triple, mcpu, asm, iterations=200):
 def sequence_asm(bindir, plugin, triple, mcpu, ir):
     """The emitted sequence's instructions, and its TargetTransformInfo cost
     as the pass's remark gives it."""
-    base = [f"{bindir}/opt", "-O2", "-S", f"-mtriple={triple}", f"-mcpu={mcpu}",
-            f"-load-pass-plugin={plugin}", "-fast-specular"]
-    remarks = subprocess.run(base + ["-pass-remarks=fastpow", "-pass-remarks-missed=fastpow",
-                                     "-o", "/dev/null"], input=ir, capture_output=True,
-                             text=True).stderr
-    cost = re.search(r"cost ([0-9]+) against", remarks)
-    opt = run(base + ["-fast-specular-cost-model=false"], ir)
+    # The cost model off: the sequence is emitted, and its remark gives the
+    # TTI cost of what was emitted (the cheapest candidate).
+    opt = subprocess.run([f"{bindir}/opt", "-O2", "-S", f"-mtriple={triple}", f"-mcpu={mcpu}",
+                          f"-load-pass-plugin={plugin}", "-fast-specular",
+                          "-fast-specular-cost-model=false", "-pass-remarks=fastpow"],
+                         input=ir, capture_output=True, text=True, check=True)
+    cost = re.search(r"cost ([0-9]+) against", opt.stderr)
+    opt = opt.stdout
     asm = run([f"{bindir}/llc", "-O2", f"-mcpu={mcpu}", "-o", "-"], opt)
     body, inside = [], False
     for line in asm.splitlines():
