@@ -36,23 +36,24 @@ const CallCostRow AnyX86{"x86-64 (AMD and Intel)", 38, 64, true, "znver5", 12.5,
 // glibc 2.36's powf from the cross sysroots): the throughput is the call's
 // cost that the scalar sequence's TTI cost implies (its cost times llvm-mca's
 // ratio of powf to sequence); the latency llvm-mca's dependent chain through
-// powf, call and return included.
+// powf, call and return included. (Regenerated with issue 25's shorter
+// sequence: the implied costs moved by at most 4.)
 const CallCostRow NeoverseN1{"Arm Neoverse N1", 56, 54, false, "neoverse-n1", 25.3, 54};
-const CallCostRow NeoverseN2{"Arm Neoverse N2", 51, 53, false, "neoverse-n2", 13.6, 53};
-const CallCostRow NeoverseV1{"Arm Neoverse V1", 31, 50, false, "neoverse-v1", 8.0, 50};
-const CallCostRow NeoverseV2{"Arm Neoverse V2", 51, 49, false, "neoverse-v2", 11.7, 49};
-const CallCostRow Apple{"Apple", 28, 98, false, "apple-m1", 11.8, 98};
-const CallCostRow CortexA76{"Arm Cortex-A76 class", 45, 94, false, "cortex-a76", 23.3, 94};
-const CallCostRow CortexA55{"Arm Cortex-A55 class", 50, 84, false, "cortex-a55", 33.5, 84};
-const CallCostRow CortexA510{"Arm Cortex-A510 class", 50, 78, false, "cortex-a510", 22.3, 78};
-const CallCostRow A64FX{"Fujitsu A64FX", 58, 118, false, "a64fx", 14.5, 118};
+const CallCostRow NeoverseN2{"Arm Neoverse N2", 50, 53, false, "neoverse-n2", 13.6, 53};
+const CallCostRow NeoverseV1{"Arm Neoverse V1", 30, 50, false, "neoverse-v1", 8.0, 50};
+const CallCostRow NeoverseV2{"Arm Neoverse V2", 50, 49, false, "neoverse-v2", 11.7, 49};
+const CallCostRow Apple{"Apple", 31, 98, false, "apple-m1", 11.8, 98};
+const CallCostRow CortexA76{"Arm Cortex-A76 class", 43, 94, false, "cortex-a76", 23.3, 94};
+const CallCostRow CortexA55{"Arm Cortex-A55 class", 49, 84, false, "cortex-a55", 33.5, 84};
+const CallCostRow CortexA510{"Arm Cortex-A510 class", 49, 78, false, "cortex-a510", 22.3, 78};
+const CallCostRow A64FX{"Fujitsu A64FX", 60, 118, false, "a64fx", 14.5, 118};
 // A generic AArch64 build runs on all of them: the lowest figures.
-const CallCostRow AnyAArch64{"AArch64 (any core)", 28, 49, false, "apple-m1", 11.8, 98};
-const CallCostRow SiFiveU74{"SiFive U74", 68, 152, false, "sifive-u74", 48.0, 152};
-const CallCostRow SiFiveP670{"SiFive P600 class", 64, 63, false, "sifive-p670", 24.0, 63};
-const CallCostRow SiFiveX280{"SiFive X280", 65, 152, false, "sifive-x280", 48.0, 152};
-const CallCostRow SpacemitX60{"SpacemiT X60", 63, 149, false, "spacemit-x60", 48.0, 149};
-const CallCostRow AnyRISCV64{"riscv64 (any core)", 63, 63, false, "spacemit-x60", 48.0, 149};
+const CallCostRow AnyAArch64{"AArch64 (any core)", 30, 49, false, "neoverse-v1", 8.0, 50};
+const CallCostRow SiFiveU74{"SiFive U74", 64, 152, false, "sifive-u74", 48.0, 152};
+const CallCostRow SiFiveP670{"SiFive P600 class", 66, 63, false, "sifive-p670", 24.0, 63};
+const CallCostRow SiFiveX280{"SiFive X280", 63, 152, false, "sifive-x280", 48.0, 152};
+const CallCostRow SpacemitX60{"SpacemiT X60", 65, 149, false, "spacemit-x60", 48.0, 149};
+const CallCostRow AnyRISCV64{"riscv64 (any core)", 63, 63, false, "sifive-x280", 48.0, 152};
 // No measurement on other targets: the figures of the first calibration.
 const CallCostRow Generic{"generic", 56, 55, true, "", 0, 0};
 
@@ -162,6 +163,14 @@ std::string marginText(double MinGain, bool Calibrated) {
   return formatv("; it must be predicted at least {0:F2}x faster (min-gain {1} times {2:F2}, "
                  "the model's worst error, on a family not calibrated by timing)",
                  scalarMinGain(false, MinGain), Gain, UncalibratedModelError)
+      .str();
+}
+
+std::string totalMarginText(double MinGain) {
+  return formatv("; it must be predicted at least {0:F2}x faster (min-gain {1} times {2:F2}, "
+                 "the model's worst error: the total form's four vector lanes are not "
+                 "calibrated by timing)",
+                 scalarMinGain(false, MinGain), MinGain, UncalibratedModelError)
       .str();
 }
 

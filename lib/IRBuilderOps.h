@@ -56,6 +56,10 @@ public:
   Word smax(Word A, Word C) {
     return B.CreateBinaryIntrinsic(llvm::Intrinsic::smax, A, C);
   }
+  Word sabs(Word A) {
+    // Never given INT_MIN, so the abs may say it is poison there.
+    return B.CreateBinaryIntrinsic(llvm::Intrinsic::abs, A, B.getTrue());
+  }
   Bool ult(Word A, Word C) { return B.CreateICmpULT(A, C); }
   Bool eq(Word A, Word C) { return B.CreateICmpEQ(A, C); }
   Word select(Bool C, Word T, Word F) { return B.CreateSelect(C, T, F); }
@@ -85,6 +89,7 @@ public:
   Real toReal(Word A) { return B.CreateSIToFP(A, floatTy()); }
   Real bitsToReal(Word A) { return B.CreateBitCast(A, floatTy()); }
   Real fmul(Real A, Real C) { return B.CreateFMul(A, C); }
+  Real fabs(Real A) { return B.CreateUnaryIntrinsic(llvm::Intrinsic::fabs, A); }
   Real minReal(Real A, float C) {
     // a < c ? a : c: one minss/minps on x86, c for a NaN a.
     Real Limit = litReal(C);

@@ -34,7 +34,7 @@ std::string encodePlan(const Plan &Pl) {
      << bit(Pl.GuardNaN) << bit(Pl.GuardExponent) << bit(Pl.GuardExponentAtLeastOne)
      << ";facts=" << bit(F.BaseMayBeNegative) << bit(F.BaseMayBeAboveOne)
      << bit(F.BaseMayBeNaN) << bit(F.BaseMayBeSubnormal) << bit(F.BaseMayBeZero)
-     << bit(F.BaseMayBeOne) << bit(F.ExponentMayBeZero);
+     << bit(F.BaseMayBeOne) << bit(F.ExponentMayBeZero) << bit(F.ZeroUnderflows);
   return std::string(Text);
 }
 
@@ -82,7 +82,7 @@ std::optional<Plan> decodePlan(StringRef Text) {
     else if (K == "facts")
       Ok = Bits(V, {&F.BaseMayBeNegative, &F.BaseMayBeAboveOne, &F.BaseMayBeNaN,
                     &F.BaseMayBeSubnormal, &F.BaseMayBeZero, &F.BaseMayBeOne,
-                    &F.ExponentMayBeZero});
+                    &F.ExponentMayBeZero, &F.ZeroUnderflows});
     else
       Ok = false;
     if (!Ok)

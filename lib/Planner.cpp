@@ -287,15 +287,19 @@ Decision planWithRung(const PowCall &P, Plan Pl, FPRange Base,
 
   // With s >= 1 a subnormal base has s * -log2(x) >= 126 even without the
   // renormalization (-log2 of the raw bits is at least 126): the datapath
-  // underflows to +0 for it as the full one does. (Zero would too, but its
-  // case stays: it is what keeps -0 safe, see saturate.)
+  // underflows to +0 for it as the full one does, and so for +-0 (log 127)
+  // in the segment cores, whose products stay non-negative for a -0 that
+  // lost its mask (the paper core shifts the log logically; the fmul core
+  // takes |product|, SiteFacts::ZeroUnderflows).
   // (A scene's run-time exponents count when they are all >= 1.)
   bool SceneAtLeastOne = !S && !Pl.GuardExponent && Sc && Sc->minExponent() >= 1;
   bool AtLeastOne = SceneAtLeastOne || Pl.GuardExponentAtLeastOne ||
                     (S && (Pl.fixedPoint() ? Pl.Fixed >= (1u << 16) : float(*S) >= 1.0f));
   SiteFacts &F = Pl.Facts;
   F.BaseMayBeSubnormal = Base.mayBeSubnormal() && !AtLeastOne;
-  F.BaseMayBeZero = Base.mayBeZero();
+  bool SegmentCore = !Pl.IsDouble && (Pl.Rung == RungId::Fmul || Pl.Rung == RungId::Paper);
+  F.ZeroUnderflows = Base.mayBeZero() && AtLeastOne && SegmentCore;
+  F.BaseMayBeZero = Base.mayBeZero() && !F.ZeroUnderflows;
   F.BaseMayBeOne = Base.mayBeOne();
   // A positive constant is never 0 in the register; nor is a scene's.
   F.ExponentMayBeZero = !S && !Pl.GuardExponentAtLeastOne &&
@@ -359,12 +363,14 @@ static Decision costed(const PowCall &P, Plan Pl, const TargetTransformInfo &TTI
   bool ScalarPays = Pl.FastCost * ScalarGain <= Pl.CallCost && !F.hasOptSize();
   // Per vector lane the plain margin applies; a scalar call's carries the
   // family's calibration (marginText).
-  auto NotCheaper = [&](const std::string &PerLane) {
+  auto NotCheaper = [&](const std::string &PerLane, bool LaneCalibrated = true) {
     return Decision::leave("NotCheaper",
                            "the replacement would cost " + costText(Pl.FastCost) + PerLane +
                                " against the call's " + costText(Pl.CallCost) + " on " +
                                Row.Family + " (reciprocal throughput)" +
-                               marginText(Ctx.MinGain, PerLane.empty() ? Row.Calibrated : true));
+                               (PerLane.empty() ? marginText(Ctx.MinGain, Row.Calibrated)
+                                : LaneCalibrated ? marginText(Ctx.MinGain, true)
+                                                 : totalMarginText(Ctx.MinGain)));
   };
   if (Ctx.InLoop && Lanes == 1 && !ScalarPays && Ctx.ScalarLoop)
     if (std::string Why = Ctx.ScalarLoop(); !Why.empty())
@@ -379,7 +385,12 @@ static Decision costed(const PowCall &P, Plan Pl, const TargetTransformInfo &TTI
     double PerLane = VF > 1 && !Pl.row().targetOnly()
                          ? CostOf(VF).Throughput / VF
                          : HUGE_VAL;
-    if (PerLane * Ctx.MinGain <= Pl.CallCost) {
+    // The total form's four lanes carry the model's error too: on SSE2 (no
+    // min, max or abs instructions) TTI predicts 1.31x to 1.36x where timing
+    // gives 1.06x, and 0.83x on inputs whose special cases libm takes
+    // quickly (29% outside [0, 1]); at 8 lanes (AVX2) it was within 10%.
+    bool LaneCalibrated = Pl.How != Strategy::Total || VF > 4;
+    if (PerLane * scalarMinGain(LaneCalibrated, Ctx.MinGain) <= Pl.CallCost) {
       if (Ctx.LeaveChoices)
         return Decision::leave("LaterRun", "it pays only if the loop vectorizes, which "
                                            "the optimizer's run of the pass decides");
@@ -393,7 +404,8 @@ static Decision costed(const PowCall &P, Plan Pl, const TargetTransformInfo &TTI
       return Decision::take(Pl);
     }
     return NotCheaper(VF > 1 ? " (" + costText(PerLane) + " per lane of " + std::to_string(VF) + ")"
-                             : "");
+                             : "",
+                      LaneCalibrated);
   }
   if (Ctx.InLoop)
     return ScalarPays ? Decision::take(Pl) : NotCheaper("");

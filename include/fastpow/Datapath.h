@@ -8,12 +8,12 @@
 //
 // An Ops backend provides the types Word (32-bit lane), Wide (64-bit lane),
 // Bool, and: lit, litWide, add, sub, band, bor, lshr, shl, lshrVar, shlVar,
-// bxor, ashr, umin, smax, ult, eq, select, andB, orB, xorB, notB (on Bools), mulWide,
+// bxor, ashr, umin, smax, sabs (|a| of a signed word), ult, eq, select, andB, orB, xorB, notB (on Bools), mulWide,
 // lshrWide, ultWide, trunc, intToFloatBits (the bits of a non-negative int
 // converted to float, exact below 2^24), recipBits (the bits of 1.0f / x),
 // and name (labels a value for IR readers; returns it). The fmul core also
 // uses a float type Real: toReal (signed int to float, rounded to nearest),
-// fmul, minReal(a, c) (a < c ? a : c, so c for a NaN a), truncToWord (float
+// fmul, fabs, minReal(a, c) (a < c ? a : c, so c for a NaN a), truncToWord (float
 // to signed int, toward zero; only ever given values in [0, 2^31)),
 // roundToWord (the same, rounded half away from zero),
 // maxReal(a, c) (a > c ? a : c), realToBits, fsubFrom(c, a), faddConst,
@@ -68,6 +68,8 @@ constexpr uint32_t ExpBase = 126u << 23;
 constexpr uint32_t ExpK0 = 0;
 constexpr uint32_t ExpK1 = 0u - 0x080000u;
 constexpr uint32_t ExpK2 = 0u - 0x200000u;
+// Where the first and third lines of 2^eta meet: q = -ExpK2 / 2.
+constexpr uint32_t ExpFold = 0x100000u;
 
 // Largest |x^s - pow(x, s)| over x in [0, 1], s in [0, 256), measured on
 // the grid in docs/ACCURACY.md (the paper reports 0.019217 on its own grid).
@@ -85,6 +87,11 @@ struct SiteFacts {
   bool BaseMayBeZero = true;
   bool BaseMayBeOne = true;
   bool ExponentMayBeZero = true;
+  // x = +-0 is left to the underflow (s >= 1 and no renormalization: the
+  // log of 0 is 127, times s past 126); BaseMayBeZero is then false. The
+  // fmul core takes |product| for it, so a -0 whose magnitude mask a later
+  // pass dropped (its log reads negative) underflows as +0 does.
+  bool ZeroUnderflows = false;
 };
 
 /// v + {-q, 0, +q}[seg] + {K0, K1, K2}[seg], where q = frac >> 2 and seg is
@@ -144,10 +151,42 @@ inline constexpr Core WideCore{0, 16, 0xFFFFFFFFu, 65536.0};
 /// fraction bits. Float rounding moves T by at most 2^-17 of itself.
 constexpr float FmulProductLimit = float(126u << 23);
 
+/// The bits of |x| for the segment cores. Where +-0 is left to the
+/// underflow the sign needs no mask: the only sign-set bases in [0, 1] are
+/// -0 (and, under DAZ, negative subnormals), whose log then reads negative
+/// and whose product underflows all the same (SiteFacts::ZeroUnderflows).
+template <class Ops>
+typename Ops::Word magnitude(Ops &O, typename Ops::Word X, const SiteFacts &F) {
+  if (F.ZeroUnderflows)
+    return X;
+  return O.name(O.band(X, O.lit(k::MagMask)), "fastpow.mag");
+}
+
+/// How a datapath renormalizes a subnormal base.
+enum class Renormalize {
+  // As the paper's unit and the RTL: the integer m of x = m * 2^-149
+  // converted to float, 149 added to its log; defined for every float.
+  ByConversion,
+  // The float cores' one multiply: |x| * 2^23 is exact for x in [0, 1],
+  // normal unless x is 0, and its bits are x's with 23 more in the
+  // exponent field, so its log gives x's bit for bit (23 folded into the
+  // segment constants). Beyond 2^104 it overflows: [0, 1] only.
+  ByMultiply,
+};
+
 /// -log2(x) in 8.23 for the magnitude bits of a float in [0, 1] (Eq. 6).
 template <class Ops>
-typename Ops::Word negLogOfFloat(Ops &O, typename Ops::Word Mag,
-                                 const SiteFacts &F) {
+typename Ops::Word negLogOfFloat(Ops &O, typename Ops::Word Mag, const SiteFacts &F,
+                                 Renormalize How = Renormalize::ByConversion) {
+  if (F.BaseMayBeSubnormal && How == Renormalize::ByMultiply) {
+    auto Normal = O.name(O.realToBits(O.fmulConst(O.bitsToReal(Mag), 0x1p23f)),
+                         "fastpow.normal");
+    auto Frac = O.name(O.band(Normal, O.lit(k::FracMask)), "fastpow.frac");
+    const uint32_t Extra = 23u << 23;
+    return O.name(threeSegments(O, O.sub(O.lit(0), Normal), Frac, k::LogK0 + Extra,
+                                k::LogK1 + Extra, k::LogK2 + Extra),
+                  "fastpow.neglog");
+  }
   // The paper's unit takes normal numbers. A subnormal x = m * 2^-149 is
   // renormalized as the float m (exact), whose -log2 is 149 less.
   auto Normal = Mag;
@@ -169,12 +208,22 @@ typename Ops::Word negLogOfFloat(Ops &O, typename Ops::Word Mag,
 template <class Ops>
 typename Ops::Word twoToMinus(Ops &O, typename Ops::Word Scaled) {
   // x^s = 2^-(n+1) * 2^eta with eta = 1 - y formed by inverting y (Eq. 7).
-  auto Y = O.band(Scaled, O.lit(k::FracMask));
-  auto Eta = O.name(O.sub(O.lit(k::FracMask), Y), "fastpow.eta");
-  auto Mantissa = O.name(
-      threeSegments(O, Eta, Eta, k::ExpK0, k::ExpK1, k::ExpK2), "fastpow.mantissa");
-  // Biased exponent 126 - n in bits 30..23; n << 23 is Scaled - Y.
-  return O.add(O.sub(O.lit(k::ExpBase), O.sub(Scaled, Y)), Mantissa);
+  // The paper's fields, biased exponent 126 - n over the mantissa eta +
+  // offset(eta), sum to (ExpBase - (Scaled - y)) + ((FracMask - y) +
+  // offset), which is (ExpBase + FracMask - Scaled) + offset: y cancels.
+  // offset = max(-q, ExpK1, q + ExpK2) with q = eta >> 2 (Eq. 9): the
+  // two outer lines meet at q = ExpFold, so their maximum is |q - ExpFold|
+  // - ExpFold, and ExpK1 + ExpFold is the middle segment's floor. q -
+  // ExpFold is formed from the top: y's 23 bits shifted up and inverted
+  // (eta), the sign bit flipped (eta - 2^22), shifted down arithmetically.
+  // (No subtraction that codegen would turn into a three-instruction
+  // absolute difference.)
+  auto High = O.name(O.shl(Scaled, 9), "fastpow.y");
+  auto Centred = O.bxor(High, O.lit(0x7FFFFFFFu));
+  auto Distance = O.sabs(O.ashr(Centred, 11));
+  auto Offset = O.smax(Distance, O.lit(k::ExpK1 + k::ExpFold));
+  auto Fields = O.sub(O.lit(k::ExpBase + k::FracMask - k::ExpFold), Scaled);
+  return O.name(O.add(Fields, Offset), "fastpow.bits");
 }
 
 /// 2^-(s * L) with the fixed-point multiplier of \p C; 0 where the result
@@ -193,12 +242,16 @@ typename Ops::Word powOfNegLog(Ops &O, typename Ops::Word LogIn,
 /// 2^-(s * L) with the fmul core: L in 8.23, s a float >= 0.
 template <class Ops>
 typename Ops::Word powOfNegLogFmul(Ops &O, typename Ops::Word NegLog,
-                                   typename Ops::Real S) {
+                                   typename Ops::Real S, const SiteFacts &F) {
   auto LogValue = O.toReal(NegLog);
   auto Product = O.name(O.fmul(LogValue, S), "fastpow.product");
+  if (F.ZeroUnderflows)
+    Product = O.fabs(Product);
   auto Clamped = O.minReal(Product, FmulProductLimit);
   auto Scaled = O.name(O.truncToWord(Clamped), "fastpow.t");
-  auto Underflow = O.ult(O.lit((126u << 23) - 1), Scaled);
+  // n >= 126: clamped, the product is the limit exactly (one compare for
+  // equality, where an unsigned order takes two on AVX2 and SSE).
+  auto Underflow = O.eq(Scaled, O.lit(126u << 23));
   return O.select(Underflow, O.lit(0), twoToMinus(O, Scaled));
 }
 
@@ -230,8 +283,7 @@ typename Ops::Word fastpowBits(Ops &O, typename Ops::Word X,
                                typename Ops::Word S,
                                const SiteFacts &F = SiteFacts(),
                                const Core &C = PaperCore) {
-  auto Mag = O.name(O.band(X, O.lit(k::MagMask)), "fastpow.mag");
-  auto NegLog = negLogOfFloat(O, Mag, F);
+  auto NegLog = negLogOfFloat(O, magnitude(O, X, F), F);
   auto Result = powOfNegLog(O, O.lshr(NegLog, C.LogShift), S, C);
   return saturate(
       O, Result, [&] { return O.eq(X, O.lit(k::OneBits)); },
@@ -268,8 +320,8 @@ template <class Ops>
 typename Ops::Word fastpowFmulBits(Ops &O, typename Ops::Word X,
                                    typename Ops::Real S,
                                    const SiteFacts &F = SiteFacts()) {
-  auto Mag = O.name(O.band(X, O.lit(k::MagMask)), "fastpow.mag");
-  auto Result = powOfNegLogFmul(O, negLogOfFloat(O, Mag, F), S);
+  auto NegLog = negLogOfFloat(O, magnitude(O, X, F), F, Renormalize::ByMultiply);
+  auto Result = powOfNegLogFmul(O, NegLog, S, F);
   return saturate(
       O, Result, [&] { return O.eq(X, O.lit(k::OneBits)); },
       [&] { return O.bitsAreZero(X); }, [&] { return O.realIsZero(S); }, F);
@@ -335,11 +387,10 @@ typename Ops::Real negLogPoly(Ops &O, typename Ops::Word Mag,
                               const SiteFacts &F, const PolyRung &R, bool Fused) {
   auto Normal = Mag;
   auto ExtraLog = O.lit(0);
-  if (F.BaseMayBeSubnormal) { // As in negLogOfFloat: m * 2^-149.
-    auto IsSubnormal = O.ult(Mag, O.lit(k::MinNormalBits));
-    Normal = O.name(O.select(IsSubnormal, O.intToFloatBits(Mag), Mag),
+  if (F.BaseMayBeSubnormal) { // As in negLogOfFloat, by multiply.
+    Normal = O.name(O.realToBits(O.fmulConst(O.bitsToReal(Mag), 0x1p23f)),
                     "fastpow.normal");
-    ExtraLog = O.select(IsSubnormal, O.lit(149), O.lit(0));
+    ExtraLog = O.lit(23);
   }
   auto K = O.ashr(O.sub(Normal, O.lit(poly::ReductionBits)), 23);
   auto MBits = O.sub(Normal, O.shl(K, 23));
@@ -364,7 +415,7 @@ typename Ops::Word powOfNegLogPoly(Ops &O, typename Ops::Real NegLog,
   auto Y = O.fsub(Clamped, O.toReal(N)); // Exact.
   auto Q = polynomial(O, Y, R.Exp, R.ExpTerms, Fused);
   auto Bits = O.sub(O.realToBits(Q), O.shl(N, 23));
-  auto Underflow = O.ult(O.lit(125), N);
+  auto Underflow = O.eq(N, O.lit(126)); // Clamped: n >= 126 is n == 126.
   return O.select(Underflow, O.lit(0), Bits);
 }
 

@@ -43,6 +43,7 @@ struct ScalarOps {
   static Word shlVar(Word A, Word N) { return A << N; }
   static Word umin(Word A, Word B) { return A < B ? A : B; }
   static Word smax(Word A, Word B) { return int32_t(A) < int32_t(B) ? B : A; }
+  static Word sabs(Word A) { return int32_t(A) < 0 ? 0u - A : A; }
   static Bool ult(Word A, Word B) { return A < B; }
   static Bool eq(Word A, Word B) { return A == B; }
   static Word select(Bool C, Word T, Word F) { return C ? T : F; }
@@ -58,6 +59,7 @@ struct ScalarOps {
   static Real toReal(Word A) { return float(int32_t(A)); }
   static Real bitsToReal(Word A) { return floatOf(A); }
   static Real fmul(Real A, Real B) { return A * B; }
+  static Real fabs(Real A) { return std::fabs(A); }
   static Real minReal(Real A, float C) { return A < C ? A : C; }
   static Real maxReal(Real A, float C) { return A > C ? A : C; }
   static Real fsubFrom(float C, Real A) { return C - A; }

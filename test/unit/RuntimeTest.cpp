@@ -106,6 +106,43 @@ TEST(Datapath, ExpSegmentsAreEquation9) {
   }
 }
 
+// twoToMinus folds the paper's two fields into one sum (y cancels) and
+// takes the 2^eta segments as |q - ExpFold| from the word's top. Equal to
+// the fields as Fig. 7 builds them, for every y, at the integer parts the
+// cores (0 to 126) and the total form (-129 to 190, wrapping) produce.
+TEST(Datapath, TwoToMinusIsThePaperFields) {
+  ScalarOps O;
+  for (int32_t N : {-129, -1, 0, 1, 62, 125, 126, 190}) {
+    for (uint32_t Y = 0; Y < (1u << 23); ++Y) {
+      uint32_t Scaled = (uint32_t(N) << 23) | Y;
+      uint32_t Eta = k::FracMask - Y;
+      uint32_t Fields = k::ExpBase - (Scaled - Y) + (paperTwoToEta(Eta) & k::FracMask);
+      ASSERT_EQ(twoToMinus(O, Scaled), Fields) << "n " << N << " y " << Y;
+    }
+  }
+}
+
+// The float cores renormalize a subnormal base by one multiply by 2^23;
+// the paper core (and the RTL) by converting its integer mantissa. Both
+// give the same log for every nonzero base in [0, 1] (0 takes the x == 0
+// case either way): every subnormal, and every fraction of a few normal
+// exponents (for normals the multiply only adds 23 to the exponent).
+TEST(Datapath, RenormalizeByMultiplyIsByConversion) {
+  ScalarOps O;
+  SiteFacts F;
+  auto Check = [&](uint32_t Mag) {
+    ASSERT_EQ(negLogOfFloat(O, Mag, F, Renormalize::ByMultiply),
+              negLogOfFloat(O, Mag, F, Renormalize::ByConversion))
+        << "bits " << std::hex << Mag;
+  };
+  for (uint32_t Mag = 1; Mag < (1u << 23); ++Mag)
+    Check(Mag);
+  for (uint32_t Exp : {1u, 2u, 100u, 126u})
+    for (uint32_t Frac = 0; Frac < (1u << 23); ++Frac)
+      Check((Exp << 23) | Frac);
+  Check(k::OneBits);
+}
+
 TEST(Datapath, ExpSegmentBoundaries) {
   ScalarOps O;
   auto Frac = [&](uint32_t Eta) {

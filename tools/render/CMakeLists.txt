@@ -37,6 +37,25 @@ foreach(scene ball-s10 ball-s60 materials)
 endforeach()
 file(WRITE ${out}/scenes.inc.tmp "${scenes_inc}")
 configure_file(${out}/scenes.inc.tmp ${out}/scenes.inc COPYONLY)
+
+# The deferred pass (deferred.c), plainly and with -fast-specular at the
+# defaults (the cost model on), at -O2 and -O2 -march=native; no contraction,
+# so that its pow image is the per-pixel render's (which has no FMA at -O2).
+set(deferred_inc "")
+set(deferred_O2 -O2)
+set(deferred_native -O2 -march=native)
+foreach(set O2 native)
+  set(dflags ${deferred_${set}} -ffp-contract=off -I${dir})
+  fastpow_compile_kernel(OUTPUT ${out}/deferred_libm_${set}.o SOURCE ${dir}/deferred.c
+    PREFIX libm_${set} FLAGS ${dflags} DEPENDS ${dir}/scene_abi.h ${dir}/phong.h)
+  fastpow_compile_kernel(OUTPUT ${out}/deferred_fast_${set}.o SOURCE ${dir}/deferred.c
+    PREFIX fast_${set} FLAGS ${dflags} -mllvm -fast-specular DEPENDS ${dir}/scene_abi.h ${dir}/phong.h)
+  list(APPEND objs ${out}/deferred_libm_${set}.o ${out}/deferred_fast_${set}.o)
+  list(JOIN deferred_${set} " " dflags_str)
+  string(APPEND deferred_inc "FASTPOW_DEFERRED(${set}, \"${dflags_str}\")\n")
+endforeach()
+file(WRITE ${out}/deferred.inc.tmp "${deferred_inc}")
+configure_file(${out}/deferred.inc.tmp ${out}/deferred.inc COPYONLY)
 set_source_files_properties(${out}/remarks_ball_s10.txt ${out}/remarks_ball_s60.txt
   ${out}/remarks_materials.txt PROPERTIES HEADER_FILE_ONLY TRUE GENERATED TRUE)
 

@@ -2,10 +2,14 @@
 //
 // Renders each scene file twice, with shade.c compiled plainly (pow) and with
 // the plugin and -fast-specular (the fast build specialized to the scene by
-// -fast-specular-scene where one is bundled), and reports what the paper's
-// Section V does: per-channel PSNR and maximum error over the Phong-shaded
-// pixels, the count of those pixels, the frame time both ways, and the PNGs
-// of image (a) with pow, image (b) with Fastpow and their difference.
+// -fast-specular-scene where one is bundled, the cost model off), and reports
+// what the paper's Section V does: per-channel PSNR and maximum error over the
+// Phong-shaded pixels, the count of those pixels, the frame time both ways,
+// and the PNGs of image (a) with pow, image (b) with Fastpow and their
+// difference. Then the same scene as real renderers shade many pixels
+// (deferred.c: a G-buffer, then a lighting pass that vectorizes), built
+// plainly and with -fast-specular at the defaults, at -O2 and -O2
+// -march=native: the lighting pass's time both ways and the images' PSNR.
 //
 //===----------------------------------------------------------------------===//
 
@@ -29,10 +33,16 @@
 using namespace fastpow;
 
 using RenderFn = int (*)(const fp_scene *, unsigned char *);
+using LightFn = void (*)(const fp_scene *, const fp_gbuffer *, unsigned char *);
 
 extern "C" {
 int libm_render(const fp_scene *, unsigned char *);
 int fast_render(const fp_scene *, unsigned char *);
+void libm_O2_gbuffer(const fp_scene *, fp_gbuffer *);
+#define FASTPOW_DEFERRED(id, flags) void libm_##id##_light(const fp_scene *, const fp_gbuffer *, unsigned char *); \
+  void fast_##id##_light(const fp_scene *, const fp_gbuffer *, unsigned char *);
+#include "deferred.inc"
+#undef FASTPOW_DEFERRED
 #define FASTPOW_SCENE(id, file) int fast_##id##_render(const fp_scene *, unsigned char *);
 #include "scenes.inc"
 #undef FASTPOW_SCENE
@@ -110,10 +120,10 @@ Compared compare(const std::vector<unsigned char> &A, const std::vector<unsigned
   return C;
 }
 
-double frameTime(RenderFn F, const fp_scene &S, std::vector<unsigned char> &Out) {
+template <class Fn> double timed(Fn &&F) {
   using Clock = std::chrono::steady_clock;
   auto Start = Clock::now();
-  F(&S, Out.data());
+  F();
   return std::chrono::duration<double, std::milli>(Clock::now() - Start).count();
 }
 
@@ -126,6 +136,53 @@ std::string fmt(const char *F, double V) {
   char Buf[32];
   std::snprintf(Buf, sizeof Buf, F, V);
   return Buf;
+}
+
+/// The deferred builds: the lighting pass compiled plainly and with
+/// -fast-specular at the defaults, under one set of flags.
+struct DeferredBuild {
+  const char *Flags;
+  LightFn Libm, Fast;
+};
+const DeferredBuild DeferredBuilds[] = {
+#define FASTPOW_DEFERRED(id, flags) {flags, libm_##id##_light, fast_##id##_light},
+#include "deferred.inc"
+#undef FASTPOW_DEFERRED
+};
+
+/// The scene's deferred rows: its G-buffer once, then each build's lighting
+/// pass both ways (timed alternating), compared with each other and with
+/// the per-pixel render's pow image \p PerPixel.
+void deferredRows(const fp_scene &S, const std::string &Name,
+                  const std::vector<unsigned char> &PerPixel, std::ostream &Table) {
+  size_t Pixels = size_t(S.width) * S.height;
+  std::vector<float> Planes(13 * Pixels);
+  auto Plane = [&](int I) { return Planes.data() + I * Pixels; };
+  fp_gbuffer G{int(Pixels), Plane(0), Plane(1), Plane(2),
+               {Plane(3), Plane(4), Plane(5)}, {Plane(6), Plane(7), Plane(8)},
+               {Plane(9), Plane(10), Plane(11)}, Plane(12)};
+  libm_O2_gbuffer(&S, &G);
+  std::vector<unsigned char> A(3 * Pixels), B(3 * Pixels);
+  for (const DeferredBuild &D : DeferredBuilds) {
+    D.Libm(&S, &G, A.data());
+    D.Fast(&S, &G, B.data());
+    std::vector<double> TA, TB;
+    for (unsigned I = 0; I < Frames; ++I) {
+      TA.push_back(timed([&] { D.Libm(&S, &G, A.data()); }));
+      TB.push_back(timed([&] { D.Fast(&S, &G, B.data()); }));
+    }
+    size_t Shaded;
+    Compared C = compare(A, B, Shaded);
+    size_t Differ = 0;
+    for (size_t I = 0; I < A.size(); ++I)
+      Differ += A[I] != PerPixel[I];
+    double MA = median(TA), MB = median(TB);
+    Table << "| " << Name << " | " << D.Flags << " | " << fmt("%.3f", MA) << " / " << fmt("%.3f", MB)
+          << " ms | " << fmt("%.2fx", MA / MB) << " | " << C.MaxErr[0] << ", " << C.MaxErr[1]
+          << ", " << C.MaxErr[2] << " | " << fmt("%.2f", C.PSNR[0]) << ", " << fmt("%.2f", C.PSNR[1])
+          << ", " << fmt("%.2f", C.PSNR[2]) << " dB | "
+          << (Differ ? std::to_string(Differ) + " bytes differ" : std::string("equal")) << " |\n";
+  }
 }
 
 /// The paper's Section V figures for its two images.
@@ -149,10 +206,14 @@ int main(int argc, char **argv) {
       "-fastpow.png and -diff.png (the difference times 32).\n");
   if (std::system(("mkdir -p '" + OutDir + "'").c_str()) != 0)
     return 1;
-  std::ostringstream Table;
+  std::ostringstream Table, Deferred;
   Table << "| scene | shaded pixels | max error R, G, B | PSNR R, G, B (shaded pixels) | PSNR "
-           "(whole image) | paper: max error, PSNR | frame pow / Fastpow |\n"
+           "(whole image) | paper: max error, PSNR | frame pow / Fastpow (forced: cost model "
+           "off, -O2) |\n"
         << "|---|---|---|---|---|---|---|\n";
+  Deferred << "| scene | flags | lighting pass pow / Fastpow | speed-up | max error R, G, B | "
+              "PSNR R, G, B (shaded pixels) | pow image against the per-pixel one |\n"
+           << "|---|---|---|---|---|---|---|\n";
   for (const std::string &Path : SceneFiles) {
     std::string Error;
     std::optional<Scene> Sc = readSceneFile(Path, Error);
@@ -192,8 +253,8 @@ int main(int argc, char **argv) {
     // Frame times, alternating so that the machine's load falls on both.
     std::vector<double> TA, TB;
     for (unsigned I = 0; I < Frames; ++I) {
-      TA.push_back(frameTime(libm_render, S, Scratch));
-      TB.push_back(frameTime(Fast.Render, S, Scratch));
+      TA.push_back(timed([&] { libm_render(&S, Scratch.data()); }));
+      TB.push_back(timed([&] { Fast.Render(&S, Scratch.data()); }));
     }
     size_t Shaded;
     Compared C = compare(A, B, Shaded);
@@ -225,6 +286,7 @@ int main(int argc, char **argv) {
           << fmt("%.2f", C.PSNRWhole[1]) << ", " << fmt("%.2f", C.PSNRWhole[2]) << " dB | "
           << (PaperCol.empty() ? "-" : PaperCol) << " | " << fmt("%.3f", MA) << " / "
           << fmt("%.3f", MB) << " ms (" << fmt("%.2fx", MA / MB) << ") |\n";
+    deferredRows(S, Name, A, Deferred);
     // What the fast build emitted for this scene, call site by call site.
     if (!Fast.Remarks.empty()) {
       std::ifstream R(Fast.Remarks);
@@ -240,5 +302,11 @@ int main(int argc, char **argv) {
               "image shades (and, for the whole image, over every pixel); frame times are "
               "medians of %u frames each way, alternating. PNGs in %s/.\n",
               Table.str().c_str(), unsigned(Frames), OutDir.c_str());
+  std::printf("\nDeferred (deferred.c): the G-buffer once, then the lighting pass over it, "
+              "one light at a time over every pixel, built plainly and with -fast-specular at "
+              "the defaults (the cost model decides; where the loop does not vectorize it "
+              "leaves powf):\n\n%s\nLighting-pass times are medians of %u passes each way, "
+              "alternating.\n",
+              Deferred.str().c_str(), unsigned(Frames));
   return 0;
 }

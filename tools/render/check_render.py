@@ -2,7 +2,10 @@
 """Checks a fastpow-render run (the ctest 'render-paper'): the paper's two
 images come out with about its 12261 shaded pixels and within its
 per-channel maximum errors (3 levels at S = 10, 2 at S = 60), Fastpow did
-change some pixels, and every PNG was written."""
+change some pixels, and every PNG was written; and that the deferred pass
+(deferred.c) gives, with pow, the per-pixel render's image, and with
+Fastpow where its loop vectorized (the errors nonzero), the per-pixel
+render's errors and PSNR."""
 import os
 import re
 import sys
@@ -24,6 +27,18 @@ def main():
             problems.append(f"{scene}: max error {errs} above {limit}")
         if max(errs) == 0:
             problems.append(f"{scene}: no pixel differs: the fast build did not run Fastpow")
+        per_pixel = re.search(r"^\| " + re.escape(scene) + r" \| \d+ .*?\| (\d+, \d+, \d+) \| ([^|]*dB) \|",
+                              text, re.M)
+        deferred = re.findall(r"^\| " + re.escape(scene) + r" \| (-O2[^|]*) \|[^|]*\|[^|]*\| (\d+, \d+, \d+) \| "
+                              r"([^|]*dB) \| ([^|]*) \|", text, re.M)
+        if len(deferred) != 2:
+            problems.append(f"{scene}: {len(deferred)} deferred rows, not 2")
+        for flags, errs_d, psnr_d, against in deferred:
+            if against.strip() != "equal":
+                problems.append(f"{scene} deferred {flags}: pow image not the per-pixel one ({against.strip()})")
+            if errs_d != "0, 0, 0" and (errs_d, psnr_d.strip()) != (per_pixel.group(1), per_pixel.group(2).strip()):
+                problems.append(f"{scene} deferred {flags}: errors {errs_d}, {psnr_d.strip()} against the "
+                                f"per-pixel {per_pixel.group(1)}, {per_pixel.group(2).strip()}")
         for kind in ("pow", "fastpow", "diff"):
             png = os.path.join(out, f"{scene}-{kind}.png")
             if not os.path.exists(png) or os.path.getsize(png) < 200:

@@ -22,4 +22,14 @@ struct fp_scene {
   const struct fp_material *materials;
 };
 
+/* A deferred renderer's G-buffer (deferred.c), one plane a field: per pixel
+ * the unit normal and the material's coefficients and exponent (0, and
+ * exponent 1, where no sphere is). */
+struct fp_gbuffer {
+  int pixels;
+  float *nx, *ny, *nz;
+  float *ka[3], *kd[3], *ks[3];
+  float *shininess;
+};
+
 #endif

@@ -11,7 +11,7 @@
 ; ON-LABEL:  @f(
 ; ON-NOT:    @llvm.pow
 ; ON:        %fastpow.product = fmul float {{.*}}1.050000e+01
-; ON:        %fastpow.eta =
+; ON:        %fastpow.y =
 ; ON-NOT:    @llvm.pow
 define float @f(float %x) {
   %lo = call float @llvm.minnum.f32(float %x, float 1.0)

@@ -7,12 +7,13 @@
 
 ; CHECK-LABEL: @min_then_max(
 ; CHECK:       %fastpow.x = bitcast float %c to i32
-; CHECK-NEXT:  %fastpow.mag = and i32 %fastpow.x, 2147483647
 ; With s >= 1 a zero or subnormal base underflows by itself: no
-; renormalization, no x == 0 case (specialization.ll has them, for s < 1).
-; CHECK-NEXT:  %fastpow.frac = and i32 %fastpow.mag, 8388607
+; renormalization, no x == 0 case and no sign mask (a -0 reads as a
+; negative log, which the logical shift below makes huge: it underflows
+; too). specialization.ll has them, for s < 1.
+; CHECK-NEXT:  %fastpow.frac = and i32 %fastpow.x, 8388607
 ; Eq. 6 as the largest of its lines 7F.0 - q, 7E.F, 7E.C + q (8.23).
-; CHECK-NEXT:  %[[NEG:.*]] = sub i32 0, %fastpow.mag
+; CHECK-NEXT:  %[[NEG:.*]] = sub i32 0, %fastpow.x
 ; CHECK-NEXT:  %[[Q:.*]] = lshr i32 %fastpow.frac, 2
 ; CHECK-NEXT:  %[[FALL:.*]] = sub i32 1065353216, %[[Q]]
 ; CHECK-NEXT:  %[[TWO:.*]] = call i32 @llvm.smax.i32(i32 %[[FALL]], i32 1064828928)
@@ -24,21 +25,23 @@
 ; CHECK-NEXT:  %[[WIDE:.*]] = zext i32 %[[LOG16]] to i64
 ; CHECK-NEXT:  %fastpow.product = mul nuw i64 %[[WIDE]], 416154
 ; CHECK-NEXT:  %[[UNDER:.*]] = icmp ult i64 541165879295, %fastpow.product
-; CHECK-NEXT:  lshr i64 %fastpow.product, 9
-; Eq. 9 on eta = ~y, the largest of eta - q, eta - 0.0625, eta + q - 0.25.
-; CHECK:       %fastpow.eta = sub i32 8388607, %{{.*}}
-; CHECK:       call i32 @llvm.smax.i32(i32 %{{.*}}, i32 -524288)
-; CHECK-NEXT:  add i32 %{{.*}}, -2097152
-; CHECK-NEXT:  call i32 @llvm.smax.i32(
-; CHECK-NEXT:  %fastpow.mantissa = add i32 %fastpow.eta,
-; CHECK:       sub i32 1056964608, %{{.*}}
-; CHECK:       select i1 %[[UNDER]], i32 0, i32
-; Saturation: x == 1 gives 1, x == +-0 gives +0 (a float compare, so -0
-; is caught whatever becomes of the sign mask; s is a nonzero constant).
+; CHECK-NEXT:  %[[T64:.*]] = lshr i64 %fastpow.product, 9
+; CHECK-NEXT:  %[[T:.*]] = trunc i64 %[[T64]] to i32
+; Eq. 9 on eta = ~y: the largest of -q, -0.0625, q - 0.25 is
+; |q - 0.125| - 0.125 floored at -0.0625, q - 0.125 taken from the word's
+; top (y shifted up, inverted, sign flipped, shifted down); y cancels
+; between the exponent field and the mantissa.
+; CHECK-NEXT:  %fastpow.y = shl i32 %[[T]], 9
+; CHECK-NEXT:  %[[CENTRED:.*]] = xor i32 %fastpow.y, 2147483647
+; CHECK-NEXT:  %[[QD:.*]] = ashr i32 %[[CENTRED]], 11
+; CHECK-NEXT:  %[[DIST:.*]] = call i32 @llvm.abs.i32(i32 %[[QD]], i1 true)
+; CHECK-NEXT:  %[[OFFSET:.*]] = call i32 @llvm.smax.i32(i32 %[[DIST]], i32 524288)
+; CHECK-NEXT:  %[[FIELDS:.*]] = sub i32 1064304639, %[[T]]
+; CHECK-NEXT:  %fastpow.bits = add i32 %[[FIELDS]], %[[OFFSET]]
+; CHECK-NEXT:  select i1 %[[UNDER]], i32 0, i32 %fastpow.bits
+; Saturation: x == 1 gives 1 (s is a nonzero constant).
 ; CHECK-NEXT:  icmp eq i32 %fastpow.x, 1065353216
 ; CHECK-NEXT:  select i1 %{{.*}}, i32 1065353216, i32
-; CHECK-NEXT:  fcmp oeq float %c, 0.000000e+00
-; CHECK-NEXT:  select i1 %{{.*}}, i32 0, i32
 ; CHECK-NEXT:  %r = bitcast i32 %{{.*}} to float
 ; CHECK-NEXT:  ret float %r
 define float @min_then_max(float %x) {

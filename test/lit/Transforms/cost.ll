@@ -25,11 +25,12 @@ define float @straight_line(float %x, float %s) {
   ret float %r
 }
 
-; The clamped constant case: about as cheap as the call on baseline x86-64,
-; which does not clear the margin; min-gain=0.5 takes it.
-; REMARK: remark: <unknown>:0:0: left 'powf' alone: the replacement would cost {{[0-9]+}} against the call's 38 on x86-64 (AMD and Intel) (reciprocal throughput); it must be predicted at least 1.25x faster (min-gain)
+; The clamped constant case: the paper's integer datapath (the cheaper
+; scalar form) clears the margin on baseline x86-64 (timed on Zen 5, a
+; call in straight-line code: 1.37x to 1.62x faster than glibc's powf).
+; REMARK: remark: <unknown>:0:0: replaced 'powf' (lowering inline-integer, exponent 6.35 = 0x06599a in 8.16, {{.*}}). {{[0-9]+}} instructions; cost {{[0-9]+}} against the call's 38 on x86-64 (AMD and Intel), latency {{[0-9]+}} against 64
 ; CHECK-LABEL: @clamped(
-; CHECK:       call float @powf
+; CHECK-NOT:   call float @powf
 ; GAIN-LABEL:  @clamped(
 ; GAIN-NOT:    call float @powf
 define float @clamped(float %x) {
@@ -44,6 +45,7 @@ define float @clamped(float %x) {
 ; REMARK: remark: <unknown>:0:0: replaced 'powf' (lowering inline-integer, exponent 6.35 = 0x06599a in 8.16, {{.*}}). {{[0-9]+}} instructions; cost {{[0-9]+}} against the call's 46 on Intel, latency {{[0-9]+}} against 74
 ; CHECK-LABEL: @clamped_intel(
 ; CHECK-NOT:   call float @powf
+; GAIN-LABEL:  @clamped_intel(
 define float @clamped_intel(float %x) #0 {
   %lo = call float @llvm.minnum.f32(float %x, float 1.0)
   %c = call float @llvm.maxnum.f32(float %lo, float 0.0)
@@ -51,13 +53,13 @@ define float @clamped_intel(float %x) #0 {
   ret float %r
 }
 
-; On AMD Zen glibc's powf is as fast as the scalar sequence.
+; On AMD Zen glibc's powf is about as fast as the guarded scalar sequence
+; (the clamped one clears the margin there too, barely).
 ; REMARK: remark: <unknown>:0:0: left 'powf' alone: the replacement would cost {{[0-9]+}} against the call's 32 on AMD Zen (reciprocal throughput); it must be predicted at least 1.25x faster (min-gain)
 ; CHECK-LABEL: @clamped_zen(
 ; CHECK:       call float @powf
 define float @clamped_zen(float %x) #1 {
-  %lo = call float @llvm.minnum.f32(float %x, float 1.0)
-  %c = call float @llvm.maxnum.f32(float %lo, float 0.0)
+  %c = call float @llvm.maxnum.f32(float %x, float 0.0)
   %r = call float @powf(float %c, float 0x4019666660000000)
   ret float %r
 }
@@ -111,8 +113,9 @@ exit:
   ret void
 }
 
-; The total form's four SSE lanes cost about what four calls do: left.
-; REMARK: remark: <unknown>:0:0: left 'powf' alone: the replacement would cost {{[0-9]+}} ({{[0-9]+}} per lane of 4) against the call's 38 on x86-64 (AMD and Intel) (reciprocal throughput); it must be predicted at least 1.25x faster (min-gain)
+; The total form's four SSE lanes: TTI predicts about 1.3x, timing about
+; 1.06x (0.83x on mixed inputs), so four lanes carry the model's error: left.
+; REMARK: remark: <unknown>:0:0: left 'powf' alone: the replacement would cost {{[0-9]+}} ({{[0-9]+}} per lane of 4) against the call's 38 on x86-64 (AMD and Intel) (reciprocal throughput); it must be predicted at least 2.29x faster (min-gain 1.25 times 1.83, the model's worst error: the total form's four vector lanes are not calibrated by timing)
 ; CHECK-LABEL: @total_in_loop(
 ; CHECK:       call float @powf
 define void @total_in_loop(ptr noalias %out, ptr noalias %in, i64 %n) {

@@ -6,15 +6,18 @@
 ; RUN: %fastpow-opt -passes=fastpow -pass-remarks=fastpow -pass-remarks-missed=fastpow -S %s 2>%t.remarks | FileCheck %s
 ; RUN: FileCheck --check-prefix=REMARK %s < %t.remarks
 
-; REMARK: replaced 'llvm.pow.f32' (lowering inline-fmul, exponent 1425, max abs error 0.0197; left out: range guard, subnormal renormalization, s == 0 case)
+; With s >= 1, +-0 is left to the underflow: |product| makes a -0 whose
+; sign mask a later pass dropped (a negative log) underflow too.
+; REMARK: replaced 'llvm.pow.f32' (lowering inline-fmul, exponent 1425, max abs error 0.0197; left out: range guard, subnormal renormalization, x == 0 case, s == 0 case)
 ; CHECK-LABEL: @mirror(
 ; CHECK-NOT:   mul {{.*}}i64
 ; CHECK:       %[[LOG:.*]] = sitofp i32 %fastpow.neglog to float
 ; CHECK-NEXT:  %fastpow.product = fmul float %[[LOG]], 1.425000e+03
-; CHECK-NEXT:  %[[BELOW:.*]] = fcmp olt float %fastpow.product, 0x41CF800000000000
-; CHECK-NEXT:  %[[CLAMPED:.*]] = select i1 %[[BELOW]], float %fastpow.product, float 0x41CF800000000000
+; CHECK-NEXT:  %[[ABS:.*]] = call float @llvm.fabs.f32(float %fastpow.product)
+; CHECK-NEXT:  %[[BELOW:.*]] = fcmp olt float %[[ABS]], 0x41CF800000000000
+; CHECK-NEXT:  %[[CLAMPED:.*]] = select i1 %[[BELOW]], float %[[ABS]], float 0x41CF800000000000
 ; CHECK-NEXT:  %fastpow.t = fptosi float %[[CLAMPED]] to i32
-; CHECK-NEXT:  %[[UNDER:.*]] = icmp ult i32 1056964607, %fastpow.t
+; CHECK-NEXT:  %[[UNDER:.*]] = icmp eq i32 %fastpow.t, 1056964608
 ; CHECK:       select i1 %[[UNDER]], i32 0,
 define float @mirror(float %x) {
   %lo = call float @llvm.maxnum.f32(float %x, float 0.0)

@@ -12,8 +12,8 @@
 
 ; Clamped from below only (std::max(0.f, d)): only x <= 1 is checked.
 ; With s >= 1, zero and subnormal bases underflow without their own cases.
-; REMARK: remark: <unknown>:0:0: replaced 'powf' (lowering guarded-inline-fmul, exponent 47.3, max abs error 0.0197; guarded by x <= 1; the original call otherwise; left out: subnormal renormalization, s == 0 case)
-; PAPER-REMARK: remark: <unknown>:0:0: replaced 'powf' (lowering guarded-inline-integer, exponent 47.3 = 0x2f4ccd in 8.16, max abs error 0.0197; guarded by x <= 1; the original call otherwise; left out: exponent conversion, subnormal renormalization, s == 0 case)
+; REMARK: remark: <unknown>:0:0: replaced 'powf' (lowering guarded-inline-fmul, exponent 47.3, max abs error 0.0197; guarded by x <= 1; the original call otherwise; left out: subnormal renormalization, x == 0 case, s == 0 case)
+; PAPER-REMARK: remark: <unknown>:0:0: replaced 'powf' (lowering guarded-inline-integer, exponent 47.3 = 0x2f4ccd in 8.16, max abs error 0.0197; guarded by x <= 1; the original call otherwise; left out: exponent conversion, subnormal renormalization, x == 0 case, s == 0 case)
 ; CHECK-LABEL: @below_only(
 ; CHECK-NOT:   icmp sgt
 ; CHECK:       %[[FC:.*]] = freeze float %c
@@ -67,7 +67,7 @@ define float @nan_only(float %x) {
 ; ... unless the call's nnan says NaN cannot reach it.
 ; CHECK-LABEL: @nan_only_nnan(
 ; CHECK-NOT:   fastpow.in.domain
-; CHECK-NOT:   call {{.*}}pow
+; CHECK-NOT:   call {{.*}}@{{[a-z.]*}}pow
 ; CHECK:       ret float
 define float @nan_only_nnan(float %x) {
   %neg = fcmp olt float %x, 0.0
@@ -133,7 +133,7 @@ define <4 x float> @vector(<4 x float> %x) {
 
 ; In a loop the cold call is marked for fastpow-widen-cold, which keeps it
 ; vectorizable (widen-cold.ll), and the remark says so.
-; REMARK: replaced 'powf' (lowering guarded-inline-fmul, exponent 6.35, max abs error 0.0197; guarded by x <= 1; the original call otherwise; left out: subnormal renormalization, s == 0 case). In a loop the cold call stays vectorizable: a vectorized loop checks each vector once and calls 'powf' only for the lanes outside the domain
+; REMARK: replaced 'powf' (lowering guarded-inline-fmul, exponent 6.35, max abs error 0.0197; guarded by x <= 1; the original call otherwise; left out: subnormal renormalization, x == 0 case, s == 0 case). In a loop the cold call stays vectorizable: a vectorized loop checks each vector once and calls 'powf' only for the lanes outside the domain
 ; CHECK-LABEL: @loop(
 ; CHECK:       call float @powf(float %c, float 0x4019666660000000), !fastpow.cold ![[EMPTY:[0-9]+]], !fastpow.widen ![[EMPTY]]
 define void @loop(ptr %out, ptr %in, i64 %n) {

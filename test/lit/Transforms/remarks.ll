@@ -6,8 +6,8 @@
 ; RUN: FileCheck --check-prefix=YAML %s < %t.yaml
 ; RUN: %fastpow-opt -passes='fastpow<variant=paper>' -pass-remarks=fastpow -disable-output %s 2>&1 | FileCheck %s --check-prefix=PAPER
 
-; CHECK: remark: shade.c:3:10: replaced 'powf' (lowering inline-fmul, exponent 6.35, max abs error 0.0197; left out: range guard, subnormal renormalization, s == 0 case)
-; PAPER: remark: shade.c:3:10: replaced 'powf' (lowering inline-integer, exponent 6.35 = 0x06599a in 8.16, max abs error 0.0197; left out: range guard, exponent conversion, subnormal renormalization, s == 0 case)
+; CHECK: remark: shade.c:3:10: replaced 'powf' (lowering inline-fmul, exponent 6.35, max abs error 0.0197; left out: range guard, subnormal renormalization, x == 0 case, s == 0 case)
+; PAPER: remark: shade.c:3:10: replaced 'powf' (lowering inline-integer, exponent 6.35 = 0x06599a in 8.16, max abs error 0.0197; left out: range guard, exponent conversion, subnormal renormalization, x == 0 case, s == 0 case)
 
 ; YAML:      --- !Passed
 ; YAML-NEXT: Pass:            fastpow

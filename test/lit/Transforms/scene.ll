@@ -26,7 +26,7 @@ define float @painted(float %x) {
 }
 
 ; A constant the scene does not list is no scene call: the IR's facts only.
-; REMARK: replaced 'llvm.pow.f32' (lowering guarded-inline-fmul, exponent 30.5, max abs error 0.0197; guarded by x >= 0, x <= 1; the original call otherwise; left out: subnormal renormalization, s == 0 case).
+; REMARK: replaced 'llvm.pow.f32' (lowering guarded-inline-fmul, exponent 30.5, max abs error 0.0197; guarded by x >= 0, x <= 1; the original call otherwise; left out: subnormal renormalization, x == 0 case, s == 0 case).
 define float @other(float %x) {
   %r = call float @llvm.pow.f32(float %x, float 30.5)
   ret float %r

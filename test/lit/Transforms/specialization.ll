@@ -37,12 +37,14 @@ define float @full_range(float %x) {
 
 ; With s >= 1 (1 in 8.16 and up), s * -log2 of a subnormal base's raw bits
 ; is already >= 126: the sequence underflows to +0 without the
-; renormalization (VariantsTest proves it bit for bit). The x == 0 case
-; stays: it keeps -0 safe.
+; renormalization (VariantsTest proves it bit for bit), and so does +-0
+; without its case or the sign mask: a -0 reads as a negative log, which
+; the logical shift into the multiplier makes huge.
 ; CHECK-LABEL: @exponent_at_least_one(
 ; CHECK-NOT:   icmp ult i32 %{{.*}}, 8388608
+; CHECK-NOT:   and i32 %{{.*}}, 2147483647
 ; CHECK:       icmp eq i32 %{{.*}}, 1065353216
-; CHECK:       fcmp oeq float %c, 0.000000e+00
+; CHECK-NOT:   fcmp oeq float %c, 0.000000e+00
 ; CHECK:       ret float
 define float @exponent_at_least_one(float %x) {
   %lo = call float @llvm.maxnum.f32(float %x, float 0.0)

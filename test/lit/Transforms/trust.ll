@@ -8,10 +8,11 @@
 ; RUN: %fastpow-opt -passes='fastpow<no-cost-model;max-abs-error=0.02>,instcombine' -S %s | FileCheck %s --check-prefix=LATER
 
 ; bfloat has float's exponent range: its fpext can be subnormal, so the
-; renormalization stays (bf16 0x0001 is 2^-133).
+; renormalization stays (bf16 0x0001 is 2^-133): the float cores'
+; multiply by 2^23.
 ; CHECK-LABEL: @from_bfloat(
-; CHECK:       icmp ult i32 %fastpow.mag, 8388608
-; CHECK:       sitofp i32 %fastpow.mag to float
+; CHECK:       %[[M:.*]] = bitcast i32 %fastpow.mag to float
+; CHECK-NEXT:  fmul float %[[M]], 0x4160000000000000
 define float @from_bfloat(bfloat %x) {
   %lo = call bfloat @llvm.maxnum.bf16(bfloat %x, bfloat 0xR0000)
   %c = call bfloat @llvm.minnum.bf16(bfloat %lo, bfloat 0xR3F80)
@@ -22,7 +23,7 @@ define float @from_bfloat(bfloat %x) {
 
 ; half's smallest normal (2^-14) is normal in float: no renormalization.
 ; CHECK-LABEL: @from_half(
-; CHECK-NOT:   icmp ult i32 %fastpow.mag, 8388608
+; CHECK-NOT:   0x4160000000000000
 ; CHECK:       ret float
 define float @from_half(half %x) {
   %lo = call half @llvm.maxnum.f16(half %x, half 0xH0000)

@@ -1,9 +1,9 @@
 // The clang path: -fpass-plugin plus -mllvm -fast-specular. Without the flag
 // the plugin changes nothing. These calls are in straight-line code, where on
-// baseline x86-64 the sequence does not clear the cost model's margin
+// baseline x86-64 only the clamped one clears the cost model's margin
 // (CallCost.h, cost.ll): min-gain=0.5 lets through what this test is about,
-// and the DEFAULT run shows the default keeping the call.
-// RUN: %clang-fastpow -O2 -mllvm -fast-specular -Rpass-missed=fastpow -S -o /dev/null %s 2>&1 | FileCheck %s --check-prefix=DEFAULT
+// and the DEFAULT run shows the default's decision on each.
+// RUN: %clang-fastpow -O2 -mllvm -fast-specular -Rpass=fastpow -Rpass-missed=fastpow -S -o /dev/null %s 2>&1 | FileCheck %s --check-prefix=DEFAULT
 // RUN: %clang-fastpow -O2 -mllvm -fast-specular -mllvm -fast-specular-min-gain=0.5 -S -emit-llvm -o - %s | FileCheck %s --check-prefix=FAST
 // RUN: %clang-fastpow -O2 -S -emit-llvm -o - %s | FileCheck %s --check-prefix=OFF
 // RUN: %clang-fastpow -O2 -mllvm -fast-specular -mllvm -fast-specular-min-gain=0.5 -Rpass=fastpow -Rpass-missed=fastpow -S -o /dev/null %s 2>&1 | FileCheck %s --check-prefix=REMARK
@@ -22,7 +22,7 @@
 // OFF:        call float @powf(
 // REMARK:     fast-specular.c:[[@LINE+4]]:10: remark: replaced 'powf' (lowering inline-integer
 // O0:         fast-specular.c:[[@LINE+3]]:10: remark: left 'powf' alone: the function is optnone
-// DEFAULT:    fast-specular.c:[[@LINE+2]]:10: remark: left 'powf' alone: the replacement would cost {{[0-9]+}} against the call's 38 on x86-64 (AMD and Intel) (reciprocal throughput); it must be predicted at least 1.25x faster (min-gain)
+// DEFAULT:    fast-specular.c:[[@LINE+2]]:10: remark: replaced 'powf' (lowering inline-integer
 float spec(float d) {
   return powf(fmaxf(fminf(d, 1.f), 0.f), 6.35f);
 }
@@ -31,7 +31,7 @@ float spec(float d) {
 // FAST-LABEL: @raw(
 // FAST:       icmp sgt i32 %{{.*}}, -1
 // FAST:       fcmp ole float %{{.*}}, 1.000000e+00
-// FAST:       and i32 %{{.*}}, 8388607
+// FAST:       and i32 %{{.*}}, 2097151
 // FAST:       call float @powf(float noundef %{{.*}}, float noundef 0x4019666660000000){{.*}}!fastpow.cold
 // REMARK:     fast-specular.c:[[@LINE+2]]:10: remark: replaced 'powf' (lowering guarded-inline-integer, exponent 6.35 = 0x06599a in 8.16, max abs error 0.0197; guarded by x >= 0, x <= 1; the original call otherwise
 float raw(float d) {

@@ -33,10 +33,10 @@ void shade_row(float *restrict out, const float *restrict in, int n) {
     out[i] = powf(clamp01(in[i]), 6.35f);
 }
 
-// RUN: %clang-fastpow -O3 -mllvm -fast-specular -mllvm -fast-specular-policy=total -mllvm -fast-specular-min-gain=1 -Rpass=loop-vectorize -S -o /dev/null %s 2>&1 | FileCheck %s --check-prefix=TOTAL
+// RUN: %clang-fastpow -O3 -mllvm -fast-specular -mllvm -fast-specular-policy=total -mllvm -fast-specular-min-gain=0.5 -Rpass=loop-vectorize -S -o /dev/null %s 2>&1 | FileCheck %s --check-prefix=TOTAL
 // Unclamped: the total form is branch-free, and the loop vectorizes. (On
-// baseline x86-64 its four lanes do not clear the default margin, which
-// leaves the call: min-gain=1.)
+// baseline x86-64 its four lanes carry the model's error and do not clear
+// the default margin, which leaves the call: min-gain=0.5.)
 // TOTAL: vectorize.c:[[@LINE+2]]:3: remark: vectorized loop
 void shade_unclamped(float *restrict out, const float *restrict in, int n) {
   for (int i = 0; i < n; ++i)
