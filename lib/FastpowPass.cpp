@@ -94,8 +94,10 @@ std::string guardText(const Plan &Pl) {
   if (Pl.GuardExponent) {
     double Limit = Pl.runtimeExponentLimit();
     StringRef Low = Pl.GuardExponentAtLeastOne ? "1" : "0";
-    Checks.push_back(std::isinf(Limit) ? ("s >= " + Low).str()
-                                       : (Low + " <= s < " + str(format("%g", Limit))).str());
+    StringRef LowOp = Pl.GuardExponentAboveZero ? " < s" : " <= s";
+    Checks.push_back(std::isinf(Limit)
+                         ? ((Pl.GuardExponentAboveZero ? "s > " : "s >= ") + Low).str()
+                         : (Low + LowOp + " < " + str(format("%g", Limit))).str());
   }
   return "guarded by " + join(Checks, ", ") + "; the original call otherwise";
 }

@@ -230,7 +230,9 @@ LaneChecks emitLaneChecks(IRBuilderBase &B, const PowCall &P, const Plan &Pl) {
     } else {
       // Ordered: a NaN exponent takes the call.
       double Low = Pl.GuardExponentAtLeastOne ? 1.0 : 0.0;
-      Checks.push_back(B.CreateFCmpOGE(S, ConstantFP::get(S->getType(), Low)));
+      Checks.push_back(Pl.GuardExponentAboveZero
+                           ? B.CreateFCmpOGT(S, ConstantFP::get(S->getType(), 0.0))
+                           : B.CreateFCmpOGE(S, ConstantFP::get(S->getType(), Low)));
       if (!std::isinf(Limit))
         Checks.push_back(B.CreateFCmpOLT(S, ConstantFP::get(S->getType(), Limit)));
     }

@@ -32,6 +32,7 @@ std::string encodePlan(const Plan &Pl) {
      << ";fixed=" << Pl.Fixed << ";chain=" << Pl.ChainN << ";rung=" << int(Pl.Rung)
      << ";wide=" << bit(Pl.Wide) << ";fused=" << bit(Pl.Fused) << ";guard=" << bit(Pl.GuardLow) << bit(Pl.GuardHigh)
      << bit(Pl.GuardNaN) << bit(Pl.GuardExponent) << bit(Pl.GuardExponentAtLeastOne)
+     << bit(Pl.GuardExponentAboveZero)
      << ";facts=" << bit(F.BaseMayBeNegative) << bit(F.BaseMayBeAboveOne)
      << bit(F.BaseMayBeNaN) << bit(F.BaseMayBeSubnormal) << bit(F.BaseMayBeZero)
      << bit(F.BaseMayBeOne) << bit(F.ExponentMayBeZero) << bit(F.ZeroUnderflows);
@@ -78,7 +79,7 @@ std::optional<Plan> decodePlan(StringRef Text) {
       Ok = Bits(V, {&Pl.Fused});
     else if (K == "guard")
       Ok = Bits(V, {&Pl.GuardLow, &Pl.GuardHigh, &Pl.GuardNaN, &Pl.GuardExponent,
-                    &Pl.GuardExponentAtLeastOne});
+                    &Pl.GuardExponentAtLeastOne, &Pl.GuardExponentAboveZero});
     else if (K == "facts")
       Ok = Bits(V, {&F.BaseMayBeNegative, &F.BaseMayBeAboveOne, &F.BaseMayBeNaN,
                     &F.BaseMayBeSubnormal, &F.BaseMayBeZero, &F.BaseMayBeOne,

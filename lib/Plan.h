@@ -53,6 +53,9 @@ struct Plan {
   /// The exponent guard's lower bound is 1, not 0: a select or phi can give
   /// the exponent a constant below 1 (gamma), which keeps libm's exact value.
   bool GuardExponentAtLeastOne = false;
+  // A float exponent's guard is 0 < s: libm's pow(x, +-0) is 1, as the
+  // datapath's s == 0 case would give, so that case is left to the call.
+  bool GuardExponentAboveZero = false;
 
   SiteFacts Facts;
   bool FromScene = false; // The scene file settled the base or exponent range.

@@ -265,6 +265,7 @@ Decision planWithRung(const PowCall &P, Plan Pl, FPRange Base,
       return costedPlan(planTotal(Pl, Base));
     Pl.GuardExponent = !SceneFits;
     Pl.GuardExponentAtLeastOne = Pl.GuardExponent && KeepBelowOneExact;
+    Pl.GuardExponentAboveZero = Pl.GuardExponent && !KeepBelowOneExact && !P.hasIntegerExponent();
   }
 
   // The base must be in [0, 1].
@@ -301,8 +302,11 @@ Decision planWithRung(const PowCall &P, Plan Pl, FPRange Base,
   F.ZeroUnderflows = Base.mayBeZero() && AtLeastOne && SegmentCore;
   F.BaseMayBeZero = Base.mayBeZero() && !F.ZeroUnderflows;
   F.BaseMayBeOne = Base.mayBeOne();
+  // Past the guard the base is in [0, 1], -0 aside, which the x == 0 case or
+  // the underflow takes: no sign mask (Datapath.h's magnitude).
+  F.BaseMayBeNegative = false;
   // A positive constant is never 0 in the register; nor is a scene's.
-  F.ExponentMayBeZero = !S && !Pl.GuardExponentAtLeastOne &&
+  F.ExponentMayBeZero = !S && !Pl.GuardExponentAtLeastOne && !Pl.GuardExponentAboveZero &&
                         !(Sc && !Pl.GuardExponent && Sc->minExponent() > 0);
   return costedPlan(Pl);
 }

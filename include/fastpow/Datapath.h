@@ -80,7 +80,7 @@ constexpr double MaxAbsError = 0.0197;
 /// What a call site already knows; a false field lets the emitted code omit
 /// the check for that case. The reference always uses the defaults.
 struct SiteFacts {
-  bool BaseMayBeNegative = true; // Only the total form looks at these three.
+  bool BaseMayBeNegative = true; // Below -0 (the [0, 1] datapaths: a mask).
   bool BaseMayBeAboveOne = true; // |x| > 1, infinities included.
   bool BaseMayBeNaN = true;
   bool BaseMayBeSubnormal = true;
@@ -151,13 +151,14 @@ inline constexpr Core WideCore{0, 16, 0xFFFFFFFFu, 65536.0};
 /// fraction bits. Float rounding moves T by at most 2^-17 of itself.
 constexpr float FmulProductLimit = float(126u << 23);
 
-/// The bits of |x| for the segment cores. Where +-0 is left to the
-/// underflow the sign needs no mask: the only sign-set bases in [0, 1] are
-/// -0 (and, under DAZ, negative subnormals), whose log then reads negative
-/// and whose product underflows all the same (SiteFacts::ZeroUnderflows).
+/// The bits of |x|. Where no base below -0 reaches the datapath the sign
+/// needs no mask: the only sign-set bases in [0, 1] are -0 (and, under DAZ,
+/// negative subnormals), which the x == 0 case takes (a float compare), or
+/// whose log reads negative and whose product underflows all the same
+/// (ZeroUnderflows), or which the facts rule out with 0 itself.
 template <class Ops>
 typename Ops::Word magnitude(Ops &O, typename Ops::Word X, const SiteFacts &F) {
-  if (F.ZeroUnderflows)
+  if (!F.BaseMayBeNegative)
     return X;
   return O.name(O.band(X, O.lit(k::MagMask)), "fastpow.mag");
 }
@@ -427,8 +428,7 @@ template <class Ops>
 typename Ops::Word fastpowPolyBits(Ops &O, typename Ops::Word X,
                                    typename Ops::Real S, const PolyRung &R,
                                    const SiteFacts &F = SiteFacts(), bool Fused = false) {
-  auto Mag = O.name(O.band(X, O.lit(k::MagMask)), "fastpow.mag");
-  auto Result = powOfNegLogPoly(O, negLogPoly(O, Mag, F, R, Fused), S, R, Fused);
+  auto Result = powOfNegLogPoly(O, negLogPoly(O, magnitude(O, X, F), F, R, Fused), S, R, Fused);
   SiteFacts Cases = F;
   Cases.BaseMayBeOne = false;
   Cases.ExponentMayBeZero = F.ExponentMayBeZero && F.BaseMayBeZero;

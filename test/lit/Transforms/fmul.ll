@@ -26,18 +26,19 @@ define float @mirror(float %x) {
   ret float %r
 }
 
-; A run-time exponent is used as it is, behind 0 <= s < 65536 (ordered, so
-; not NaN); s == 0 keeps its case.
-; REMARK: replaced 'powf' (lowering guarded-inline-fmul, run-time exponent, multiplied in float, max abs error 0.0197; guarded by 0 <= s < 65536; the original call otherwise)
+; A run-time exponent is used as it is, behind 0 < s < 65536 (ordered, so
+; not NaN); s == 0 takes the call (libm's 1 is the case's).
+; REMARK: replaced 'powf' (lowering guarded-inline-fmul, run-time exponent, multiplied in float, max abs error 0.0197; guarded by 0 < s < 65536; the original call otherwise; left out: s == 0 case)
 ; CHECK-LABEL: @runtime(
 ; CHECK:       %[[FS:.*]] = freeze float %s
-; CHECK-NEXT:  %[[LO:.*]] = fcmp oge float %[[FS]], 0.000000e+00
+; CHECK-NEXT:  %[[LO:.*]] = fcmp ogt float %[[FS]], 0.000000e+00
 ; CHECK-NEXT:  %[[HI:.*]] = fcmp olt float %[[FS]], 6.553600e+04
 ; CHECK-NEXT:  %fastpow.in.domain = and i1 %[[LO]], %[[HI]]
 ; CHECK:       fastpow.fast:
 ; CHECK-NOT:   lshr i32 %{{.*}}, 23
 ; CHECK:       fmul float %{{.*}}, %s
-; CHECK:       fcmp oeq float %s, 0.000000e+00
+; CHECK-NOT:   fcmp oeq float %s, 0.000000e+00
+; CHECK:       ret float
 define float @runtime(float %x, float %s) {
   %lo = call float @llvm.maxnum.f32(float %x, float 0.0)
   %c = call float @llvm.minnum.f32(float %lo, float 1.0)

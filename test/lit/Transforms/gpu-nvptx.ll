@@ -29,15 +29,14 @@ define float @libdevice(float %x) {
   ret float %r
 }
 
-; A run-time exponent: the guard 0 <= s < 256, and s == 0 gives 1 (0 * -inf
-; would be NaN).
-; REMARK: replaced '__nv_fast_powf' (lowering guarded-inline-hw, run-time exponent, multiplied in float, max abs error 5e-05; guarded by 0 <= s < 256; the original call otherwise)
+; A run-time exponent: the guard 0 < s < 256 (s == 0, which would need a
+; case since 0 * -inf is NaN, takes the call, which gives 1).
+; REMARK: replaced '__nv_fast_powf' (lowering guarded-inline-hw, run-time exponent, multiplied in float, max abs error 5e-05; guarded by 0 < s < 256; the original call otherwise; left out: s == 0 case)
 ; CHECK-LABEL: define float @runtime(
-; CHECK: fcmp oge float
+; CHECK: fcmp ogt float
 ; CHECK: fcmp olt float %{{.*}}, 2.560000e+02
 ; CHECK: call float @llvm.nvvm.lg2.approx.f(
-; CHECK: %[[Z:.*]] = fcmp oeq float %s, 0.000000e+00
-; CHECK: select i1 %[[Z]], float 1.000000e+00
+; CHECK-NOT: fcmp oeq float %s, 0.000000e+00
 ; CHECK: call float @__nv_fast_powf(
 define float @runtime(float %x, float %s) {
   %lo = call float @llvm.maxnum.f32(float %x, float 0.0)

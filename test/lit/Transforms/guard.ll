@@ -79,34 +79,35 @@ define float @nan_only_nnan(float %x) {
 }
 
 ; A run-time exponent (a material's shininess): the fmul core takes it as it
-; is, behind 0 <= s < 65536; the base is proven, so it is not checked.
-; REMARK: replaced 'powf' (lowering guarded-inline-fmul, run-time exponent, multiplied in float, max abs error 0.0197; guarded by 0 <= s < 65536; the original call otherwise)
+; is, behind 0 < s < 65536; the base is proven, so it is not checked.
+; REMARK: replaced 'powf' (lowering guarded-inline-fmul, run-time exponent, multiplied in float, max abs error 0.0197; guarded by 0 < s < 65536; the original call otherwise; left out: s == 0 case)
 ; CHECK-LABEL: @runtime_exponent(
 ; CHECK-NOT:   fcmp {{.*}} %c
 ; CHECK:       %[[FS:.*]] = freeze float %s
-; CHECK-NEXT:  %[[SLO:.*]] = fcmp oge float %[[FS]], 0.000000e+00
+; CHECK-NEXT:  %[[SLO:.*]] = fcmp ogt float %[[FS]], 0.000000e+00
 ; CHECK-NEXT:  %[[SHI:.*]] = fcmp olt float %[[FS]], 6.553600e+04
 ; CHECK-NEXT:  %fastpow.in.domain = and i1 %[[SLO]], %[[SHI]]
 ; CHECK-NEXT:  br i1 %fastpow.in.domain
 ; CHECK:       fastpow.fast:
 ; CHECK:       %fastpow.product = fmul float %{{.*}}, %s
-; The exponent may be 0 at run time: pow(x, 0) = 1 is kept.
-; CHECK:       fcmp oeq float %s, 0.000000e+00
+; The exponent may be 0 at run time: the guard sends it to the call, whose
+; pow(x, 0) = 1 is the case's, so the fast path has none.
+; CHECK-NOT:   fcmp oeq float %s, 0.000000e+00
 ; CHECK:       fastpow.libcall:
 ; CHECK-NEXT:  call float @powf(float %c, float %s), !fastpow.cold
 ; The paper's core: range-checked, converted to 8.16 in the fast path.
-; PAPER-REMARK: replaced 'powf' (lowering guarded-inline-integer, run-time exponent converted to 8.16, max abs error 0.0197; guarded by 0 <= s < 256; the original call otherwise)
+; PAPER-REMARK: replaced 'powf' (lowering guarded-inline-integer, run-time exponent converted to 8.16, max abs error 0.0197; guarded by 0 < s < 256; the original call otherwise; left out: s == 0 case)
 ; PAPER-LABEL: @runtime_exponent(
 ; PAPER-NOT:   fcmp {{.*}} %c
 ; PAPER:       %[[PS:.*]] = freeze float %s
-; PAPER-NEXT:  %[[SLO:.*]] = fcmp oge float %[[PS]], 0.000000e+00
+; PAPER-NEXT:  %[[SLO:.*]] = fcmp ogt float %[[PS]], 0.000000e+00
 ; PAPER-NEXT:  %[[SHI:.*]] = fcmp olt float %[[PS]], 2.560000e+02
 ; PAPER-NEXT:  %fastpow.in.domain = and i1 %[[SLO]], %[[SHI]]
 ; PAPER:       fastpow.fast:
 ; PAPER:       bitcast float %s to i32
 ; PAPER:       %fastpow.s16 = select
 ; PAPER:       mul nuw i64 %{{.*}}, %{{.*}}
-; PAPER:       icmp eq i32 %fastpow.s16, 0
+; PAPER-NOT:   icmp eq i32 %fastpow.s16, 0
 ; PAPER:       fastpow.libcall:
 ; PAPER-NEXT:  call float @powf(float %c, float %s), !fastpow.cold
 %struct.material = type { float, float }

@@ -36,12 +36,13 @@ define float @specular(float %x) {
   ret float %r
 }
 
-; The polynomials take any s >= 0: the guard checks only the sign.
-; DEFAULT: replaced 'powf' (lowering guarded-inline-fmul, run-time exponent, multiplied in float, max abs error 0.0197; guarded by 0 <= s < 65536;
-; ABS3: replaced 'powf' (lowering guarded-inline-poly4, run-time exponent, multiplied in float, max abs error 0.00025; guarded by s >= 0;
-; NAMED: replaced 'powf' (lowering guarded-inline-poly6, {{.*}}; guarded by s >= 0;
+; The polynomials take any s > 0: the guard checks only the sign (s == 0
+; takes the call, which gives the case's 1).
+; DEFAULT: replaced 'powf' (lowering guarded-inline-fmul, run-time exponent, multiplied in float, max abs error 0.0197; guarded by 0 < s < 65536;
+; ABS3: replaced 'powf' (lowering guarded-inline-poly4, run-time exponent, multiplied in float, max abs error 0.00025; guarded by s > 0;
+; NAMED: replaced 'powf' (lowering guarded-inline-poly6, {{.*}}; guarded by s > 0;
 ; IR-LABEL: define float @material(
-; IR: %fastpow.in.domain = fcmp oge float %{{.*}}, 0.000000e+00
+; IR: %fastpow.in.domain = fcmp ogt float %{{.*}}, 0.000000e+00
 ; IR-NOT: fcmp olt float %{{.*}}, 6.553600e+04
 ; IR: br i1 %fastpow.in.domain
 define float @material(float %x, float %s) {

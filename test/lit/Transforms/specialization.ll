@@ -19,12 +19,15 @@ define float @interior_base(float %x) {
 }
 
 ; [0, 1] with s < 1 needs all three.
+; The base's sign needs no mask: -0 takes the x == 0 case. (The paper's
+; core renormalizes by conversion, as its RTL; fmul.ll has the float
+; cores' multiply by 2^23.)
 ; CHECK-LABEL: @full_range(
-; CHECK:       %[[MAG:.*]] = and i32 %{{.*}}, 2147483647
-; CHECK:       %[[SUB:.*]] = icmp ult i32 %[[MAG]], 8388608
-; CHECK:       %[[AS_FLOAT:.*]] = sitofp i32 %[[MAG]] to float
+; CHECK-NOT:   and i32 %{{.*}}, 2147483647
+; CHECK:       %[[SUB:.*]] = icmp ult i32 %fastpow.x, 8388608
+; CHECK:       %[[AS_FLOAT:.*]] = sitofp i32 %fastpow.x to float
 ; CHECK:       %[[NORM_BITS:.*]] = bitcast float %[[AS_FLOAT]] to i32
-; CHECK:       select i1 %[[SUB]], i32 %[[NORM_BITS]], i32 %[[MAG]]
+; CHECK:       select i1 %[[SUB]], i32 %[[NORM_BITS]], i32 %fastpow.x
 ; CHECK:       select i1 %[[SUB]], i32 1249902592, i32 0
 ; CHECK:       icmp eq i32 %{{.*}}, 1065353216
 ; CHECK:       fcmp oeq float %c, 0.000000e+00

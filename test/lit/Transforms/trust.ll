@@ -11,8 +11,8 @@
 ; renormalization stays (bf16 0x0001 is 2^-133): the float cores'
 ; multiply by 2^23.
 ; CHECK-LABEL: @from_bfloat(
-; CHECK:       %[[M:.*]] = bitcast i32 %fastpow.mag to float
-; CHECK-NEXT:  fmul float %[[M]], 0x4160000000000000
+; CHECK:       %fastpow.x = bitcast float %w to i32
+; CHECK-NEXT:  fmul float %w, 0x4160000000000000
 define float @from_bfloat(bfloat %x) {
   %lo = call bfloat @llvm.maxnum.bf16(bfloat %x, bfloat 0xR0000)
   %c = call bfloat @llvm.minnum.bf16(bfloat %lo, bfloat 0xR3F80)
@@ -53,7 +53,7 @@ define float @zero_test(float %x) {
 ; CHECK:       %[[FX:.*]] = freeze float %c
 ; CHECK:       fcmp ole float %[[FX]], 1.000000e+00
 ; CHECK:       %[[FS:.*]] = freeze float %s
-; CHECK:       fcmp oge float %[[FS]], 0.000000e+00
+; CHECK:       fcmp ogt float %[[FS]], 0.000000e+00
 define float @guard_freezes(float %x, float %s) {
   %c = call float @llvm.maxnum.f32(float %x, float 0.0)
   %r = call float @powf(float %c, float %s)

@@ -53,7 +53,7 @@ define float @wide(float %x) {
 
 ; A run-time exponent, a base bounded below only: guarded, converted by the
 ; float unit (one rounding conversion, fcvt.w.s with rmm on RISC-V).
-; REMARK: replaced 'powf' (lowering guarded-inline-xfastpow, run-time exponent converted to 8.16, max abs error 0.0197; guarded by x <= 1, 0 <= s < 256; the original call otherwise)
+; REMARK: replaced 'powf' (lowering guarded-inline-xfastpow, run-time exponent converted to 8.16, max abs error 0.0197; guarded by x <= 1, 0 < s < 256; the original call otherwise)
 ; CHECK-LABEL: define float @material(
 ; CHECK:  fastpow.fast:
 ; CHECK:  %[[M:.*]] = fmul float %s, 6.553600e+04

@@ -7,4 +7,4 @@
 // CHECK-LABEL: .entry _Z5shade8fp_scenePh(
 // CHECK: lg2.approx.f32
 // CHECK: ex2.approx.f32
-// REMARK: phong.h:{{[0-9]+}}:{{[0-9]+}}: remark: replaced '__nv_powf' (lowering guarded-inline-hw, run-time exponent, multiplied in float, max abs error 5e-05; guarded by x <= 1, 0 <= s < 256; the original call otherwise)
+// REMARK: phong.h:{{[0-9]+}}:{{[0-9]+}}: remark: replaced '__nv_powf' (lowering guarded-inline-hw, run-time exponent, multiplied in float, max abs error 5e-05; guarded by x <= 1, 0 < s < 256; the original call otherwise; left out: s == 0 case)

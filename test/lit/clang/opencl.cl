@@ -27,5 +27,5 @@ kernel void specn(global float *out, global const float *in) {
 // On NVPTX OpenCL's fmin and clamp stay calls; the range analysis reads
 // them, so only the run-time exponent is checked.
 // RUN: %clang-fastpow -x cl -cl-std=CL2.0 -target nvptx64-nvidia-nvcl -Xclang -finclude-default-header -Xclang -target-feature -Xclang +ptx80 -O2 -S -o /dev/null %s -mllvm -fast-specular -Rpass=fastpow 2>&1 | FileCheck %s --check-prefix=NVCL
-// NVCL-DAG: remark: replaced '_Z3powff' (lowering guarded-inline-hw, run-time exponent, multiplied in float, max abs error 5e-05; guarded by 0 <= s < 256;
+// NVCL-DAG: remark: replaced '_Z3powff' (lowering guarded-inline-hw, run-time exponent, multiplied in float, max abs error 5e-05; guarded by 0 < s < 256;
 // NVCL-DAG: remark: replaced '_Z4powrff' (lowering inline-hw, exponent 24.6, max abs error 5e-05; left out: range guard

@@ -20,7 +20,7 @@ float specular(float d) {
   return std::pow(std::max(0.f, d), 47.3f);
 }
 
-// CHECK: std-pow.cpp:[[@LINE+2]]:{{[0-9]+}}: remark: replaced 'powf' (lowering guarded-inline-fmul, run-time exponent, multiplied in float, max abs error 0.0197; guarded by x <= 1, 0 <= s < 65536; the original call otherwise)
+// CHECK: std-pow.cpp:[[@LINE+2]]:{{[0-9]+}}: remark: replaced 'powf' (lowering guarded-inline-fmul, run-time exponent, multiplied in float, max abs error 0.0197; guarded by x <= 1, 0 < s < 65536; the original call otherwise; left out: s == 0 case)
 float material(const Material &M, float d) {
   return std::pow(std::max(0.f, d), M.Shininess);
 }
