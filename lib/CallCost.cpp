@@ -23,14 +23,20 @@ namespace {
 // The throughputs are the call's cost implied by timing (the sequence's TTI
 // cost times its measured speed-up over glibc's powf, the median over the
 // bench's five scalar loop rows, -fno-vectorize): AMD EPYC Zen 5 with
-// -march=native, 29 to 43 (this project's bench, 2026-12); Intel Xeon
-// (Skylake-AVX512 class) with -march=native, 43 to 71 (issue 6's run). A
-// baseline x86-64 build (whose TTI costs are higher) runs on both: on Zen 5
-// it implied 33 to 59, median 38, below Intel's. The latencies are llvm-mca's
-// dependent chain through __powf_fma plus the call and return (2 cycles).
-const CallCostRow Zen{"AMD Zen", 32, 64, true, "znver5", 12.5, 62};
-const CallCostRow Intel{"Intel", 46, 74, true, "sapphirerapids", 11.8, 72};
-const CallCostRow AnyX86{"x86-64 (AMD and Intel)", 38, 64, true, "znver5", 12.5, 62};
+// -march=native, 23 to 55, median 30 (this project's bench, issue 25's
+// sequence, 2026-12); a baseline x86-64 build (whose TTI costs are higher)
+// on the same Zen 5, 28 to 67, median 35. Intel Xeon (Skylake-AVX512 class)
+// with -march=native implied 43 to 71, median 46, for the sequence before
+// issue 25 (issue 6's run); with no Intel CPU at hand, its row is scaled by
+// the new sequence's TTI costs (0.87 of the old: as if it ran no faster
+// there), 40. The latencies are llvm-mca's dependent chain through
+// __powf_fma plus the call and return (2 cycles).
+const CallCostRow Zen{"AMD Zen", 30, 64, true, "znver5", 12.5, 62};
+const CallCostRow Intel{"Intel", 40, 74, true, "sapphirerapids", 11.8, 72};
+const CallCostRow AnyX86{"x86-64 (AMD and Intel)", 35, 64, true, "znver5", 12.5, 62};
+// x86-64-v3 and v4 builds get -march=native's TTI costs (AVX2, BMI, FMA),
+// not baseline ones: the lower of the two families' -march=native rows.
+const CallCostRow AnyX86V3{"x86-64-v3 (AMD and Intel)", 30, 64, true, "znver5", 12.5, 62};
 
 // AArch64 and riscv64, from llvm-mca only (tools/bench/mca_libm.py, LLVM 22,
 // glibc 2.36's powf from the cross sysroots): the throughput is the call's
@@ -152,7 +158,8 @@ const CallCostRow &callCostRow(const Function &F) {
       break;
     }
   }
-  return AnyX86;
+  StringRef CPU = F.getFnAttribute("target-cpu").getValueAsString();
+  return CPU == "x86-64-v3" || CPU == "x86-64-v4" ? AnyX86V3 : AnyX86;
 }
 
 std::string marginText(double MinGain, bool Calibrated) {

@@ -61,6 +61,7 @@ public:
     return B.CreateBinaryIntrinsic(llvm::Intrinsic::abs, A, B.getTrue());
   }
   Bool ult(Word A, Word C) { return B.CreateICmpULT(A, C); }
+  Bool slt(Word A, Word C) { return B.CreateICmpSLT(A, C); }
   Bool eq(Word A, Word C) { return B.CreateICmpEQ(A, C); }
   Word select(Bool C, Word T, Word F) { return B.CreateSelect(C, T, F); }
   Wide mulWide(Word A, Word C) {

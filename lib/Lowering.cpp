@@ -143,8 +143,11 @@ Value *emitDatapath(IRBuilderBase &B, const PowCall &P, const Plan &Pl) {
     Value *Bits = B.CreateBitCast(X, WordTy, "fastpow.x");
     Value *S = floatExponent(B, P, Pl, X->getType());
     const PolyRung *Poly = Pl.row().Poly;
-    Value *R = Poly ? fastpowPolyBits(O, Bits, S, *Poly, Pl.Facts, Pl.Fused)
-                    : fastpowFmulBits(O, Bits, S, Pl.Facts);
+    SiteFacts Facts = Pl.Facts;
+    if (!Poly && Pl.ExponentIsConstant)
+      Facts.UnderflowLog = fmulUnderflowLog(float(Pl.Exponent));
+    Value *R = Poly ? fastpowPolyBits(O, Bits, S, *Poly, Facts, Pl.Fused)
+                    : fastpowFmulBits(O, Bits, S, Facts);
     return B.CreateBitCast(R, X->getType(), "fastpow");
   }
   Value *S = Pl.ExponentIsConstant ? O.lit(Pl.Fixed)

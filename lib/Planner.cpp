@@ -125,7 +125,11 @@ Plan planTotal(Plan Pl, const FPRange &Base) {
   F.BaseMayBeNegative = Base.Lo <= 0.0;
   F.BaseMayBeAboveOne = MagHi > 1.0;
   F.BaseMayBeNaN = Base.MayBeNaN;
-  F.BaseMayBeSubnormal = !Base.KnownNotSubnormal && MagLo < 0x1p-126 && MagHi > 0;
+  // With a constant |s| >= 1.25 a subnormal base's power is below 2^-150
+  // (above 2^128 for s < 0): +-0 (inf) from the raw bits' log as from the
+  // renormalized one (VariantsTest proves it for every subnormal).
+  bool TinyRounds = Pl.ExponentIsConstant && std::fabs(Pl.Exponent) >= 1.25;
+  F.BaseMayBeSubnormal = !Base.KnownNotSubnormal && MagLo < 0x1p-126 && MagHi > 0 && !TinyRounds;
   F.BaseMayBeZero = MagLo <= 0.0;
   F.BaseMayBeOne = MagLo <= 1.0 && MagHi >= 1.0;
   return Pl;

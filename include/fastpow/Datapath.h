@@ -8,7 +8,7 @@
 //
 // An Ops backend provides the types Word (32-bit lane), Wide (64-bit lane),
 // Bool, and: lit, litWide, add, sub, band, bor, lshr, shl, lshrVar, shlVar,
-// bxor, ashr, umin, smax, sabs (|a| of a signed word), ult, eq, select, andB, orB, xorB, notB (on Bools), mulWide,
+// bxor, ashr, umin, smax, sabs (|a| of a signed word), ult, slt, eq, select, andB, orB, xorB, notB (on Bools), mulWide,
 // lshrWide, ultWide, trunc, intToFloatBits (the bits of a non-negative int
 // converted to float, exact below 2^24), recipBits (the bits of 1.0f / x),
 // and name (labels a value for IR readers; returns it). The fmul core also
@@ -92,6 +92,11 @@ struct SiteFacts {
   // fmul core takes |product| for it, so a -0 whose magnitude mask a later
   // pass dropped (its log reads negative) underflows as +0 does.
   bool ZeroUnderflows = false;
+  // For a constant exponent (fmul core): fmulUnderflowLog(s), the least log
+  // whose product underflows, or 0. The log is clamped to it (one unsigned
+  // min) instead of the product (|product| and a min): the same bits, and a
+  // -0 that lost its mask (a huge unsigned log) underflows too.
+  uint32_t UnderflowLog = 0;
 };
 
 /// v + {-q, 0, +q}[seg] + {K0, K1, K2}[seg], where q = frac >> 2 and seg is
@@ -240,10 +245,38 @@ typename Ops::Word powOfNegLog(Ops &O, typename Ops::Word LogIn,
   return O.select(Underflow, O.lit(0), twoToMinus(O, Scaled));
 }
 
+/// For a constant s > 0, the least 8.23 log L whose product fl(fl(L) * s)
+/// reaches FmulProductLimit (the product grows with L), or 0 where no L
+/// below 2^31 does.
+inline uint32_t fmulUnderflowLog(float S) {
+  auto Reaches = [S](uint32_t L) { return float(L) * S >= FmulProductLimit; };
+  if (!(S > 0) || !Reaches(0x7FFFFFFFu))
+    return 0;
+  uint32_t Lo = 0, Hi = 0x7FFFFFFFu;
+  while (Lo < Hi) {
+    uint32_t Mid = Lo + (Hi - Lo) / 2;
+    if (Reaches(Mid))
+      Hi = Mid;
+    else
+      Lo = Mid + 1;
+  }
+  return Lo;
+}
+
 /// 2^-(s * L) with the fmul core: L in 8.23, s a float >= 0.
 template <class Ops>
 typename Ops::Word powOfNegLogFmul(Ops &O, typename Ops::Word NegLog,
                                    typename Ops::Real S, const SiteFacts &F) {
+  if (F.UnderflowLog) {
+    // The log clamped where the product reaches the limit: the product then
+    // stays below 2^31 and at least the limit exactly where it underflows.
+    auto Log = O.umin(NegLog, O.lit(F.UnderflowLog));
+    auto Product = O.name(O.fmul(O.toReal(Log), S), "fastpow.product");
+    auto Scaled = O.name(O.truncToWord(Product), "fastpow.t");
+    // Non-negative: a signed order, one compare on every vector unit.
+    auto Underflow = O.slt(O.lit((126u << 23) - 1), Scaled);
+    return O.select(Underflow, O.lit(0), twoToMinus(O, Scaled));
+  }
   auto LogValue = O.toReal(NegLog);
   auto Product = O.name(O.fmul(LogValue, S), "fastpow.product");
   if (F.ZeroUnderflows)

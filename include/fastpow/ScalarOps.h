@@ -45,6 +45,7 @@ struct ScalarOps {
   static Word smax(Word A, Word B) { return int32_t(A) < int32_t(B) ? B : A; }
   static Word sabs(Word A) { return int32_t(A) < 0 ? 0u - A : A; }
   static Bool ult(Word A, Word B) { return A < B; }
+  static Bool slt(Word A, Word B) { return int32_t(A) < int32_t(B); }
   static Bool eq(Word A, Word B) { return A == B; }
   static Word select(Bool C, Word T, Word F) { return C ? T : F; }
   static Wide mulWide(Word A, Word B) { return Wide(A) * Wide(B); }

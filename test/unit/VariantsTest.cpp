@@ -280,26 +280,79 @@ TEST(Fmul, ExactCases) {
 }
 
 // A constant s >= 1 lets the emitted code drop the subnormal renormalization
-// (and would let it drop the x == 0 case, which stays to keep -0 safe): for
-// every zero and subnormal base the reduced sequence returns the full one's
-// bits (+0), on every core.
+// and the x == 0 case: for every zero and subnormal base, of either sign,
+// the reduced sequence returns the full one's bits (+0), on every core; also
+// as the planner emits it, with no sign mask (SiteFacts::ZeroUnderflows: a
+// -0 or a negative subnormal reads as a negative log, which the paper core's
+// logical shift and the fmul core's |product| make underflow).
 TEST(Facts, ExponentAtLeastOneSettlesZeroAndSubnormalBases) {
   ScalarOps O;
   SiteFacts Reduced;
   Reduced.BaseMayBeSubnormal = false;
   Reduced.BaseMayBeZero = false;
-  for (uint32_t Sign : {0u, 0x80000000u})
-    for (uint32_t M = 0; M < k::MinNormalBits; ++M) {
-      uint32_t X = Sign | M;
-      for (uint32_t S16 : {1u << 16, (1u << 16) + 1, 3u << 16, PaperCore.FixedMax}) {
-        ASSERT_EQ(fastpowBits(O, X, S16, Reduced), fastpowBits(O, X, S16)) << M;
-        ASSERT_EQ(fastpowBits(O, X, S16, Reduced, WideCore),
-                  fastpowBits(O, X, S16, SiteFacts(), WideCore)) << M;
+  SiteFacts Unmasked = Reduced;
+  Unmasked.BaseMayBeNegative = false;
+  Unmasked.ZeroUnderflows = true;
+  for (const SiteFacts &F : {Reduced, Unmasked})
+    for (uint32_t Sign : {0u, 0x80000000u})
+      for (uint32_t M = 0; M < k::MinNormalBits; ++M) {
+        uint32_t X = Sign | M;
+        for (uint32_t S16 : {1u << 16, (1u << 16) + 1, 3u << 16, PaperCore.FixedMax}) {
+          ASSERT_EQ(fastpowBits(O, X, S16, F), fastpowBits(O, X, S16)) << M;
+          ASSERT_EQ(fastpowBits(O, X, S16, F, WideCore),
+                    fastpowBits(O, X, S16, SiteFacts(), WideCore)) << M;
+        }
+        for (float S : {1.0f, 1.0000001f, 6.35f, 1425.0f, 65535.0f})
+          ASSERT_EQ(fastpowFmulBits(O, X, S, F), fastpowFmulBits(O, X, S)) << M;
+        ASSERT_EQ(fastpowFmulBits(O, X, 1.0f), 0u) << M;
       }
-      for (float S : {1.0f, 1.0000001f, 6.35f, 1425.0f, INFINITY})
-        ASSERT_EQ(fastpowFmulBits(O, X, S, Reduced), fastpowFmulBits(O, X, S)) << M;
-      ASSERT_EQ(fastpowFmulBits(O, X, 1.0f), 0u) << M;
-    }
+}
+
+// A constant exponent clamps the fmul core's log where its product reaches
+// the underflow, instead of the product: the same bits for every log below
+// 2^31 around the bound and across the range, and 0 for a "log" at or above
+// 2^31 (a -0 that lost its sign mask).
+TEST(Facts, UnderflowLogClampIsTheProductClamp) {
+  ScalarOps O;
+  uint64_t State = 0x9E3779B97F4A7C15u;
+  auto Next = [&] { return uint32_t((State = State * 6364136223846793005u + 1) >> 33); };
+  for (float S : {0.5f, 1.0f, 1.0001f, 6.35f, 20.3f, 23.7f, 47.3f, 1425.0f, 65535.0f}) {
+    SiteFacts Clamped;
+    Clamped.UnderflowLog = fmulUnderflowLog(S);
+    ASSERT_NE(Clamped.UnderflowLog, 0u) << S;
+    auto Check = [&](uint32_t L) {
+      ASSERT_EQ(powOfNegLogFmul(O, L, S, Clamped), powOfNegLogFmul(O, L, S, SiteFacts()))
+          << "log " << L << " s " << S;
+    };
+    uint32_t T0 = Clamped.UnderflowLog;
+    for (uint32_t L = T0 > 4096 ? T0 - 4096 : 0; L < T0 + 4096 && L < 0x80000000u; ++L)
+      Check(L);
+    for (int I = 0; I < 200000; ++I)
+      Check(Next() & 0x7FFFFFFFu);
+    for (uint32_t L : {0x80000000u, 0xBF800000u, 0xFFFFFFFFu})
+      ASSERT_EQ(powOfNegLogFmul(O, L, S, Clamped), 0u) << S;
+  }
+  EXPECT_EQ(fmulUnderflowLog(0.0f), 0u);
+  EXPECT_EQ(fmulUnderflowLog(1e-3f), 0u); // No log below 2^31 gets there.
+}
+
+// The total form drops the renormalization for a constant |s| >= 1.25: a
+// subnormal base's result is then below 2^-150 (or, for s <= -1.25, above
+// 2^128), which rounds to +-0 (inf) with the raw bits' log as with the
+// renormalized one. Every subnormal, of either sign, integer and odd
+// exponents included.
+TEST(Facts, TotalFormDropsTheRenormalizationForLargeExponents) {
+  ScalarOps O;
+  SiteFacts Reduced;
+  Reduced.BaseMayBeSubnormal = false;
+  for (float S : {1.25f, 1.2500001f, 1.5f, 3.0f, 6.35f, 20.3f, 35.0f, 1425.0f, 1e9f, -1.25f,
+                  -3.0f, -6.35f, -1e9f})
+    for (uint32_t Sign : {0u, 0x80000000u})
+      for (uint32_t M = 1; M < k::MinNormalBits; ++M) {
+        uint32_t X = Sign | M;
+        ASSERT_EQ(fastpowTotalBits(O, X, bitsOf(S), Reduced), fastpowTotalBits(O, X, bitsOf(S)))
+            << "x bits " << X << " s " << S;
+      }
 }
 
 } // namespace

@@ -15,7 +15,7 @@
 target datalayout = "e-m:e-p270:32:32-p271:32:32-p272:64:64-i64:64-i128:128-f80:128-n8:16:32:64-S128"
 target triple = "x86_64-unknown-linux-gnu"
 
-; REMARK: remark: <unknown>:0:0: left 'powf' alone: the replacement would cost {{[0-9]+}} against the call's 38 on x86-64 (AMD and Intel) (reciprocal throughput); it must be predicted at least 1.25x faster (min-gain)
+; REMARK: remark: <unknown>:0:0: left 'powf' alone: the replacement would cost {{[0-9]+}} against the call's 35 on x86-64 (AMD and Intel) (reciprocal throughput); it must be predicted at least 1.25x faster (min-gain)
 ; CHECK-LABEL: @straight_line(
 ; CHECK:       call float @powf(float %x, float %s)
 ; FORCED-LABEL: @straight_line(
@@ -28,7 +28,7 @@ define float @straight_line(float %x, float %s) {
 ; The clamped constant case: the paper's integer datapath (the cheaper
 ; scalar form) clears the margin on baseline x86-64 (timed on Zen 5, a
 ; call in straight-line code: 1.37x to 1.62x faster than glibc's powf).
-; REMARK: remark: <unknown>:0:0: replaced 'powf' (lowering inline-integer, exponent 6.35 = 0x06599a in 8.16, {{.*}}). {{[0-9]+}} instructions; cost {{[0-9]+}} against the call's 38 on x86-64 (AMD and Intel), latency {{[0-9]+}} against 64
+; REMARK: remark: <unknown>:0:0: replaced 'powf' (lowering inline-integer, exponent 6.35 = 0x06599a in 8.16, {{.*}}). {{[0-9]+}} instructions; cost {{[0-9]+}} against the call's 35 on x86-64 (AMD and Intel), latency {{[0-9]+}} against 64
 ; CHECK-LABEL: @clamped(
 ; CHECK-NOT:   call float @powf
 ; GAIN-LABEL:  @clamped(
@@ -42,7 +42,7 @@ define float @clamped(float %x) {
 
 ; On Intel the call costs more: the same sequence clears the margin.
 ; (The paper's integer datapath is the cheaper scalar form there.)
-; REMARK: remark: <unknown>:0:0: replaced 'powf' (lowering inline-integer, exponent 6.35 = 0x06599a in 8.16, {{.*}}). {{[0-9]+}} instructions; cost {{[0-9]+}} against the call's 46 on Intel, latency {{[0-9]+}} against 74
+; REMARK: remark: <unknown>:0:0: replaced 'powf' (lowering inline-integer, exponent 6.35 = 0x06599a in 8.16, {{.*}}). {{[0-9]+}} instructions; cost {{[0-9]+}} against the call's 40 on Intel, latency {{[0-9]+}} against 74
 ; CHECK-LABEL: @clamped_intel(
 ; CHECK-NOT:   call float @powf
 ; GAIN-LABEL:  @clamped_intel(
@@ -55,7 +55,7 @@ define float @clamped_intel(float %x) #0 {
 
 ; On AMD Zen glibc's powf is about as fast as the guarded scalar sequence
 ; (the clamped one clears the margin there too, barely).
-; REMARK: remark: <unknown>:0:0: left 'powf' alone: the replacement would cost {{[0-9]+}} against the call's 32 on AMD Zen (reciprocal throughput); it must be predicted at least 1.25x faster (min-gain)
+; REMARK: remark: <unknown>:0:0: left 'powf' alone: the replacement would cost {{[0-9]+}} against the call's 30 on AMD Zen (reciprocal throughput); it must be predicted at least 1.25x faster (min-gain)
 ; CHECK-LABEL: @clamped_zen(
 ; CHECK:       call float @powf
 define float @clamped_zen(float %x) #1 {
@@ -88,7 +88,7 @@ define float @clamped_oz(float %x) #3 {
 ; vector registers hold. With defer-loop-choice (clang's pipeline) the loop
 ; calls the module's shared sequence, through a choice that fastpow-finalize
 ; resolves after the vectorizer.
-; REMARK: remark: <unknown>:0:0: replaced 'powf' (lowering inline-fmul, exponent 6.35, {{.*}}). {{[0-9]+}} instructions; cost {{[0-9]+}} against the call's 38 on x86-64 (AMD and Intel)
+; REMARK: remark: <unknown>:0:0: replaced 'powf' (lowering inline-fmul, exponent 6.35, {{.*}}). {{[0-9]+}} instructions; cost {{[0-9]+}} against the call's 35 on x86-64 (AMD and Intel)
 ; CHECK-LABEL: @in_loop(
 ; CHECK-NOT:   call float @powf
 ; DEFER-LABEL: @in_loop(
@@ -115,7 +115,7 @@ exit:
 
 ; The total form's four SSE lanes: TTI predicts about 1.3x, timing about
 ; 1.06x (0.83x on mixed inputs), so four lanes carry the model's error: left.
-; REMARK: remark: <unknown>:0:0: left 'powf' alone: the replacement would cost {{[0-9]+}} ({{[0-9]+}} per lane of 4) against the call's 38 on x86-64 (AMD and Intel) (reciprocal throughput); it must be predicted at least 2.29x faster (min-gain 1.25 times 1.83, the model's worst error: the total form's four vector lanes are not calibrated by timing)
+; REMARK: remark: <unknown>:0:0: left 'powf' alone: the replacement would cost {{[0-9]+}} ({{[0-9]+}} per lane of 4) against the call's 35 on x86-64 (AMD and Intel) (reciprocal throughput); it must be predicted at least 2.29x faster (min-gain 1.25 times 1.83, the model's worst error: the total form's four vector lanes are not calibrated by timing)
 ; CHECK-LABEL: @total_in_loop(
 ; CHECK:       call float @powf
 define void @total_in_loop(ptr noalias %out, ptr noalias %in, i64 %n) {
@@ -141,7 +141,7 @@ exit:
 ; DEFER:       define internal float @fastpow.choice.powf(float %0, float %1, float %2) #[[WRAPPER:[0-9]+]] {
 ; DEFER-NEXT:    %4 = call float @powf(float %1, float %2), !fastpow.cold
 ; DEFER:       declare <8 x float> @fastpow.choice.powf.N8(<8 x float>, <8 x float>, <8 x float>)
-; DEFER:       attributes #[[WRAPPER]] = { noinline nounwind willreturn memory(none) "fastpow-choice"="the loop did not vectorize, and the scalar sequence would cost {{[0-9]+}} against the call's 38 on x86-64 (AMD and Intel) (reciprocal throughput); it must be predicted at least 1.25x faster (min-gain)" }
+; DEFER:       attributes #[[WRAPPER]] = { noinline nounwind willreturn memory(none) "fastpow-choice"="the loop did not vectorize, and the scalar sequence would cost {{[0-9]+}} against the call's 35 on x86-64 (AMD and Intel) (reciprocal throughput); it must be predicted at least 1.25x faster (min-gain)" }
 ; DEFER:       attributes #[[SEQVARIANTS]] = { "vector-function-abi-variant"="_ZGV_LLVM_N2vv_fastpow.seq.powf.[[KEY]](fastpow.seq.powf.[[KEY]].N2),{{.*}}" }
 ; DEFER:       attributes #[[VARIANTS]] = { "vector-function-abi-variant"="_ZGV_LLVM_N2vvv_fastpow.choice.powf(fastpow.choice.powf.N2),{{.*}},_ZGV_LLVM_N32vvv_fastpow.choice.powf(fastpow.choice.powf.N32)" }
 

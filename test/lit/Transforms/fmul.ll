@@ -6,18 +6,19 @@
 ; RUN: %fastpow-opt -passes=fastpow -pass-remarks=fastpow -pass-remarks-missed=fastpow -S %s 2>%t.remarks | FileCheck %s
 ; RUN: FileCheck --check-prefix=REMARK %s < %t.remarks
 
-; With s >= 1, +-0 is left to the underflow: |product| makes a -0 whose
-; sign mask a later pass dropped (a negative log) underflow too.
+; With s >= 1, +-0 is left to the underflow. A constant s clamps the log
+; where its product reaches 126 * 2^23 (741730 for s = 1425), not the
+; product: one unsigned min, which also keeps a -0 whose sign mask a later
+; pass dropped (a huge unsigned log) underflowing; the product then stays
+; below 2^31, and the underflow is a signed compare.
 ; REMARK: replaced 'llvm.pow.f32' (lowering inline-fmul, exponent 1425, max abs error 0.0197; left out: range guard, subnormal renormalization, x == 0 case, s == 0 case)
 ; CHECK-LABEL: @mirror(
 ; CHECK-NOT:   mul {{.*}}i64
-; CHECK:       %[[LOG:.*]] = sitofp i32 %fastpow.neglog to float
+; CHECK:       %[[CLAMPED:.*]] = call i32 @llvm.umin.i32(i32 %fastpow.neglog, i32 741730)
+; CHECK-NEXT:  %[[LOG:.*]] = sitofp i32 %[[CLAMPED]] to float
 ; CHECK-NEXT:  %fastpow.product = fmul float %[[LOG]], 1.425000e+03
-; CHECK-NEXT:  %[[ABS:.*]] = call float @llvm.fabs.f32(float %fastpow.product)
-; CHECK-NEXT:  %[[BELOW:.*]] = fcmp olt float %[[ABS]], 0x41CF800000000000
-; CHECK-NEXT:  %[[CLAMPED:.*]] = select i1 %[[BELOW]], float %[[ABS]], float 0x41CF800000000000
-; CHECK-NEXT:  %fastpow.t = fptosi float %[[CLAMPED]] to i32
-; CHECK-NEXT:  %[[UNDER:.*]] = icmp eq i32 %fastpow.t, 1056964608
+; CHECK-NEXT:  %fastpow.t = fptosi float %fastpow.product to i32
+; CHECK-NEXT:  %[[UNDER:.*]] = icmp slt i32 1056964607, %fastpow.t
 ; CHECK:       select i1 %[[UNDER]], i32 0,
 define float @mirror(float %x) {
   %lo = call float @llvm.maxnum.f32(float %x, float 0.0)

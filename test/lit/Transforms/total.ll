@@ -6,8 +6,9 @@
 ; Nothing known: the signed product (the log is negative above 1; no
 ; reciprocal), overflow to inf, subnormal results scaled by 2^-64, the sign
 ; of negative bases (NaN for a non-integer s), NaN inputs. No branch, no
-; call, no division.
-; REMARK: replaced 'powf' (lowering total-branch-free, exponent 6.35, max abs error 0.0197)
+; call, no division. (|s| >= 1.25: a subnormal base's power rounds to 0
+; with or without the renormalization, which is left out.)
+; REMARK: replaced 'powf' (lowering total-branch-free, exponent 6.35, max abs error 0.0197; left out: subnormal renormalization)
 ; CHECK-LABEL: @anything(
 ; CHECK-NOT:   br
 ; CHECK-NOT:   call float @powf

@@ -35,7 +35,7 @@ static inline float clamp01(float x) { return fmaxf(fminf(x, 1.f), 0.f); }
 // OS-LABEL:  define {{.*}} @clamped(
 // OS:        call float @powf(
 // NOVEC-NOT: fastpow
-// NOVEC-REMARK: loop-choice.c:[[@LINE+4]]:14: remark: left 'powf' alone: the loop did not vectorize, and the scalar sequence would cost {{[0-9]+}} against the call's 38 on x86-64 (AMD and Intel) (reciprocal throughput); it must be predicted at least 1.25x faster (min-gain)
+// NOVEC-REMARK: loop-choice.c:[[@LINE+4]]:14: remark: left 'powf' alone: the loop did not vectorize, and the scalar sequence would cost {{[0-9]+}} against the call's 35 on x86-64 (AMD and Intel) (reciprocal throughput); it must be predicted at least 1.25x faster (min-gain)
 // ASM-NOT:   fastpow.choice
 void clamped(float *restrict out, const float *restrict in, int n) {
   for (int i = 0; i < n; ++i)
@@ -56,7 +56,7 @@ void below_only(float *restrict out, const float *restrict in, int n) {
 // seen before anything is emitted (LoopShape.h), so no choice is made.
 // VEC-LABEL: define {{.*}} @reduction(
 // VEC:       call float @powf(
-// VEC-SCALAR: loop-choice.c:[[@LINE+4]]:12: remark: left 'powf' alone: the loop sums floats in C's order (no reassociation), which the vectorizer keeps scalar on this target, and the scalar sequence would cost {{[0-9]+}} against the call's 38
+// VEC-SCALAR: loop-choice.c:[[@LINE+4]]:12: remark: left 'powf' alone: the loop sums floats in C's order (no reassociation), which the vectorizer keeps scalar on this target, and the scalar sequence would cost {{[0-9]+}} against the call's 35
 float reduction(const float *restrict in, int n) {
   float acc = 0.f;
   for (int i = 0; i < n; ++i)
