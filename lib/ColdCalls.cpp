@@ -7,9 +7,7 @@
 #include "llvm/IR/IRBuilder.h"
 #include "llvm/IR/InstIterator.h"
 #include "llvm/IR/Instructions.h"
-#include "llvm/IR/MDBuilder.h"
 #include "llvm/IR/Module.h"
-#include "llvm/Transforms/Utils/BasicBlockUtils.h"
 
 using namespace llvm;
 
@@ -54,38 +52,17 @@ Function *createWrapper(CallInst &Cold) {
   return Wrapper;
 }
 
-/// Replaces a masked variant call by: if any lane is masked on, call the
-/// original for each such lane (a loop over the lanes); the other lanes are
-/// poison, which the vectorizer's select discards.
+/// Replaces a masked variant call by: if any lane is masked on, the
+/// original call for each such lane, out of line (emitFailingLanes); the
+/// other lanes are poison, which the vectorizer's select discards.
 void expandVariantCall(CallInst &VC, Function &Wrapper) {
-  LLVMContext &Ctx = VC.getContext();
+  auto *Inner = cast<CallInst>(Wrapper.getEntryBlock().getTerminator()->getOperand(0));
   unsigned NumArgs = VC.arg_size() - 1;
-  Value *Mask = VC.getArgOperand(NumArgs);
-  auto *ResultTy = VC.getType();
-  DebugLoc DL = VC.getDebugLoc();
-
+  assert(NumArgs == 2 && "a pow call's wrapper takes x and s");
   IRBuilder<> B(&VC);
-  Value *Any = B.CreateOrReduce(Mask);
-  MDNode *Cold = MDBuilder(Ctx).createBranchWeights(1, 1u << 20);
-  Instruction *ThenTerm = SplitBlockAndInsertIfThen(Any, &VC, false, Cold);
-  BasicBlock *Head = ThenTerm->getParent()->getSinglePredecessor();
-  BasicBlock *Done = VC.getParent();
-  BasicBlock *Lanes = ThenTerm->getParent();
-  Lanes->setName("fastpow.lanes");
-  ThenTerm->eraseFromParent();
-
-  LaneLoop Loop = emitLaneLoop(
-      Head, Lanes, Done, Mask, PoisonValue::get(ResultTy), [&](IRBuilderBase &LB, Value *Idx) {
-        SmallVector<Value *, 3> Args;
-        for (unsigned I = 0; I < NumArgs; ++I)
-          Args.push_back(LB.CreateExtractElement(VC.getArgOperand(I), Idx));
-        return LB.Insert(inlineWrapperCall(Wrapper, Args, DL));
-      });
-
-  B.SetInsertPoint(Done, Done->begin());
-  PHINode *Result = B.CreatePHI(ResultTy, 2);
-  Result->addIncoming(PoisonValue::get(ResultTy), Head);
-  Result->addIncoming(Loop.Result, Loop.Exit);
+  Value *Result = emitFailingLanes(B, *VC.getCalledFunction(), *Inner, VC.getArgOperand(0),
+                                   VC.getArgOperand(1), VC.getArgOperand(NumArgs),
+                                   PoisonValue::get(VC.getType()));
   Result->takeName(&VC);
   VC.replaceAllUsesWith(Result);
   VC.eraseFromParent();

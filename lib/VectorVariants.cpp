@@ -10,7 +10,12 @@
 #include "llvm/IR/IRBuilder.h"
 #include "llvm/IR/Function.h"
 #include "llvm/IR/Instructions.h"
+#include "llvm/IR/Intrinsics.h"
+#include "llvm/IR/MDBuilder.h"
 #include "llvm/IR/Module.h"
+#include "llvm/Transforms/Utils/BasicBlockUtils.h"
+
+#include <algorithm>
 
 using namespace llvm;
 
@@ -134,6 +139,111 @@ LaneLoop emitLaneLoop(BasicBlock *Head, BasicBlock *Lanes, BasicBlock *Done, Val
   Acc->addIncoming(Into, Head);
   Acc->addIncoming(AccNext, Next);
   return {AccNext, Next};
+}
+
+namespace {
+
+/// The function <V>.lanes(x, s, mask, fast) of either form, its blocks
+/// created: an entry that branches to "fastpow.lanes", and the exit.
+struct LanesFunction {
+  Function *F;
+  BasicBlock *Entry, *Lanes, *Done;
+};
+LanesFunction declareFailingLanes(Function &V, Type *MaskTy) {
+  Module &M = *V.getParent();
+  LLVMContext &Ctx = M.getContext();
+  Type *X = V.getArg(0)->getType(), *S = V.getArg(1)->getType();
+  Type *R = V.getReturnType();
+  auto *FT = FunctionType::get(R, {X, S, MaskTy, R}, false);
+  Function *L = Function::Create(FT, GlobalValue::InternalLinkage, V.getName() + ".lanes", M);
+  copyCodeGenAttributes(V, *L);
+  L->addFnAttr(Attribute::NoInline);
+  L->addFnAttr(Attribute::Cold);
+  L->setDoesNotThrow();
+  BasicBlock *Entry = BasicBlock::Create(Ctx, "", L);
+  BasicBlock *Lanes = BasicBlock::Create(Ctx, "fastpow.lanes", L);
+  BasicBlock *Done = BasicBlock::Create(Ctx, "", L);
+  BranchInst::Create(Lanes, Entry);
+  return {L, Entry, Lanes, Done};
+}
+
+/// \p Cold (a scalar call taken as a template) on lane \p Idx of \p L's x
+/// and s. The vectorizer may pass lanes it never executes (poison, say,
+/// from a masked load); the library call's arguments are noundef: frozen.
+CallInst *emitLaneCall(IRBuilderBase &B, CallInst &Cold, Function &L, Value *Idx) {
+  auto *Lane = cast<CallInst>(Cold.clone());
+  Lane->setArgOperand(0, B.CreateFreeze(B.CreateExtractElement(L.getArg(0), Idx)));
+  Lane->setArgOperand(1, B.CreateFreeze(B.CreateExtractElement(L.getArg(1), Idx)));
+  return B.Insert(Lane);
+}
+
+/// The failing lanes of variant \p V, out of line: for each set bit of the
+/// mask, \p Cold (a scalar call taken as a template) on that lane of x and
+/// s, into that lane of the fast result; one loop over the set bits, so its
+/// branches follow the number of failing lanes, not each lane's outcome.
+/// Out of line and cold, so that a loop the variant is inlined into keeps
+/// its constants in registers and spills around this one call only, not
+/// around each library call (zmm and ymm registers are all caller-saved).
+Function *createFailingLanes(Function &V, CallInst &Cold, IntegerType *MaskTy) {
+  auto [L, Entry, Lanes, Done] = declareFailingLanes(V, MaskTy);
+  IRBuilder<> B(Lanes);
+  PHINode *Left = B.CreatePHI(MaskTy, 2, "fastpow.left");
+  PHINode *Acc = B.CreatePHI(V.getReturnType(), 2);
+  Value *Idx = B.CreateBinaryIntrinsic(Intrinsic::cttz, Left, B.getTrue());
+  CallInst *Lane = emitLaneCall(B, Cold, *L, Idx);
+  Value *AccNext = B.CreateInsertElement(Acc, Lane, Idx);
+  Value *LeftNext = B.CreateAnd(Left, B.CreateSub(Left, ConstantInt::get(MaskTy, 1)));
+  B.CreateCondBr(B.CreateICmpNE(LeftNext, ConstantInt::get(MaskTy, 0)), Lanes, Done);
+  Left->addIncoming(L->getArg(2), Entry);
+  Left->addIncoming(LeftNext, Lanes);
+  Acc->addIncoming(L->getArg(3), Entry);
+  Acc->addIncoming(AccNext, Lanes);
+
+  B.SetInsertPoint(Done);
+  B.CreateRet(AccNext);
+  return L;
+}
+
+/// The failing lanes of a scalable variant \p V, out of line as above: its
+/// lane count is known only at run time, so one loop over the lanes, each
+/// checked against the mask (a vector here).
+Function *createScalableFailingLanes(Function &V, CallInst &Cold, Type *MaskTy) {
+  auto [L, Entry, Lanes, Done] = declareFailingLanes(V, MaskTy);
+  LaneLoop Loop = emitLaneLoop(Entry, Lanes, Done, L->getArg(2), L->getArg(3),
+                               [&, L = L](IRBuilderBase &B, Value *Idx) {
+                                 return emitLaneCall(B, Cold, *L, Idx);
+                               });
+  ReturnInst::Create(V.getContext(), Loop.Result, Done);
+  return L;
+}
+
+} // namespace
+
+/// \p Fast, with the lanes of \p Fail through the library: a rarely taken
+/// branch to the variant's failing-lanes function.
+Value *emitFailingLanes(IRBuilderBase &B, Function &V, CallInst &Cold, Value *X, Value *S,
+                        Value *Fail, Value *Fast) {
+  LLVMContext &Ctx = B.getContext();
+  auto *FixedFail = dyn_cast<FixedVectorType>(Fail->getType());
+  unsigned VF = FixedFail ? FixedFail->getNumElements() : 0;
+  IntegerType *MaskTy = IntegerType::get(Ctx, std::max(VF, 8u));
+  Function *Lanes = FixedFail ? createFailingLanes(V, Cold, MaskTy)
+                              : createScalableFailingLanes(V, Cold, Fail->getType());
+  Value *Any = B.CreateOrReduce(Fail);
+  Instruction *ThenTerm =
+      SplitBlockAndInsertIfThen(Any, &*B.GetInsertPoint(), false,
+                                MDBuilder(Ctx).createBranchWeights(1, 1u << 20));
+  BasicBlock *Head = ThenTerm->getParent()->getSinglePredecessor();
+  BasicBlock *Done = ThenTerm->getSuccessor(0);
+  B.SetInsertPoint(ThenTerm);
+  Value *Bits =
+      FixedFail ? B.CreateZExt(B.CreateBitCast(Fail, IntegerType::get(Ctx, VF)), MaskTy) : Fail;
+  Value *Slow = B.CreateCall(Lanes, {X, S, Bits, Fast});
+  B.SetInsertPoint(Done, Done->getFirstInsertionPt());
+  PHINode *Result = B.CreatePHI(Fast->getType(), 2, "fastpow");
+  Result->addIncoming(Fast, Head);
+  Result->addIncoming(Slow, ThenTerm->getParent());
+  return Result;
 }
 
 SmallVector<CallInst *, 8> callsTo(Function &F) {

@@ -69,6 +69,16 @@ LaneLoop emitLaneLoop(llvm::BasicBlock *Head, llvm::BasicBlock *Lanes, llvm::Bas
                       llvm::Value *Mask, llvm::Value *Into,
                       llvm::function_ref<llvm::Value *(llvm::IRBuilderBase &, llvm::Value *)> LaneCall);
 
+/// \p Fast, with the lanes of \p Fail (a mask, fixed or scalable) through
+/// \p Cold (a scalar call of x and s, taken as a template) on those lanes of
+/// \p X and \p S: a rarely taken branch to a cold, noinline function
+/// <V>.lanes(x, s, mask, fast) that \p V's calls share the form of. Out of
+/// line, so that a loop keeps its constants in registers and spills around
+/// this one call only, not around each library call.
+llvm::Value *emitFailingLanes(llvm::IRBuilderBase &B, llvm::Function &V, llvm::CallInst &Cold,
+                              llvm::Value *X, llvm::Value *S, llvm::Value *Fail,
+                              llvm::Value *Fast);
+
 /// The direct calls of \p F.
 llvm::SmallVector<llvm::CallInst *, 8> callsTo(llvm::Function &F);
 

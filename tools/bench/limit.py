@@ -35,7 +35,7 @@ ISAS = [
     ("AVX-512", ["--target=x86_64-linux-gnu", "-march=sapphirerapids"], ["sapphirerapids"], None, 0),
     ("AVX2", ["--target=x86_64-linux-gnu", "-march=x86-64-v3"], ["znver3", "znver5"], "v3", 0),
     ("SSE2", ["--target=x86_64-linux-gnu"], ["znver3"], "O3", 0),
-    ("NEON", ["--target=aarch64-linux-gnu", "-mcpu=neoverse-v2"], ["neoverse-v2"], None, 0),
+    ("NEON", ["--target=aarch64-linux-gnu", "-mcpu=neoverse-v2"], ["neoverse-v2"], None, 1),
     ("SVE", ["--target=aarch64-linux-gnu", "-mcpu=neoverse-v1"], ["neoverse-v1"], None, 2),
     ("RVV", ["--target=riscv64-linux-gnu", "-mcpu=spacemit-x60"], ["spacemit-x60"], None, 4),
 ]
@@ -74,7 +74,11 @@ def widths(remarks):
     out = {}
     for m in re.finditer(r"rows\.c:(\d+):\d+: remark: vectorized loop \(vectorization width: "
                          r"(vscale x )?(\d+), interleaved count: (\d+)\)", remarks):
-        out[int(m.group(1))] = (bool(m.group(2)), int(m.group(3)) * int(m.group(4)))
+        # The main vector loop's remark, not its epilogue's: the most elements.
+        width = (bool(m.group(2)), int(m.group(3)) * int(m.group(4)))
+        line = int(m.group(1))
+        if line not in out or width[1] > out[line][1]:
+            out[line] = width
     return out
 
 
@@ -93,7 +97,7 @@ def kernel_lines():
     return lines
 
 
-def loop_body(asm, function):
+def loop_body(asm, function, triple):
     """The instructions of the function's first innermost loop, from its
     header to the branch back (a cold path placed after it is left out)."""
     m = re.search(rf"^{function}:.*?(?=^\s*\.Lfunc_end)", asm, re.S | re.M)
@@ -101,7 +105,10 @@ def loop_body(asm, function):
         return []
     body, header = [], None
     for line in m.group(0).splitlines():
-        s = line.split("#")[0].split("//")[0].strip()
+        s = line.split("//")[0]
+        if not triple.startswith("aarch64"):  # AArch64 writes immediates with '#'.
+            s = s.split("#")[0]
+        s = s.strip()
         if header is None:
             if "Inner Loop Header" in line:
                 header = line.split(":")[0].strip()
@@ -109,7 +116,7 @@ def loop_body(asm, function):
         if not s or s.startswith(".") or s.endswith(":"):
             continue
         body.append(s)
-        if re.search(rf"\b{re.escape(header)}\b", s):
+        if re.search(rf"(?<![\w.]){re.escape(header)}(?!\w)", s):
             break
     return body
 
@@ -177,7 +184,7 @@ def main():
     flagsets = args.flagsets.split(",")
     lines = kernel_lines()
     print("| ISA | llvm-mca CPU | loop | elements / iteration | instructions / iteration "
-          "| bound (cycles / iteration) | llvm-mca (cycles / iteration) | bound / element "
+          "| vector instructions | llvm-mca bound / element | 4-pipe bound / element "
           "| llvm-mca / element | measured / element | of bound |")
     print("|---|---|---|---|---|---|---|---|---|---|---|")
     for isa, flags, cpus, flagset, vscale in ISAS:
@@ -195,15 +202,25 @@ def main():
             for kernel, label, shape_policy in SHAPES:
                 if shape_policy != policy:
                     continue
-                scalable, lanes = vf.get(lines.get(kernel, 0), (False, 1))
+                if lines.get(kernel, 0) not in vf:
+                    print(f"| {isa} | {', '.join(cpus)} | {label} | (not vectorized: the call kept) ||||||||||")
+                    continue
+                scalable, lanes = vf[lines[kernel]]
                 elements = lanes * (vscale if scalable else 1)
-                body = loop_body(asm, kernel)
+                body = loop_body(asm, kernel, triple)
                 for cpu in cpus:
                     r = mca(args, cpu, triple, body) if body else None
                     if r is None:
                         print(f"| {isa} | {cpu} | {label} | | | (no loop) ||||||")
                         continue
-                    bound, sim = r
+                    mca_bound, sim = r
+                    # Four vector pipes (every x86 core here; Zen 5 at 512
+                    # bits, where llvm-mca's znver5 model, Zen 4's, splits
+                    # each 512-bit operation in two and so is no bound).
+                    vector = sum(1 for s in body if re.search(r"%[xyz]mm|%k[0-7]", s))
+                    pipes = vector / 4.0
+                    full_width = isa == "AVX-512" and cpu == "znver5"
+                    bound = pipes if full_width else max(mca_bound, pipes)
                     measured, share = "", ""
                     build = "total" if policy else "fast"
                     index = flagsets.index(flagset) if flagset in flagsets else -1
@@ -213,8 +230,9 @@ def main():
                         measured = f"{cyc:.2f}"
                         share = f"{bound / elements / cyc:.2f}"
                     width = f"{'vscale x ' if scalable else ''}{lanes}" + (f" = {elements}" if scalable else "")
-                    print(f"| {isa} | {cpu} | {label} | {width} | {len(body)} | {bound:.2f} | {sim:.2f} "
-                          f"| {bound / elements:.3f} | {sim / elements:.3f} | {measured} | {share} |")
+                    print(f"| {isa} | {cpu} | {label} | {width} | {len(body)} | {vector if triple.startswith('x86') else ''} "
+                          f"| {mca_bound / elements:.3f} | {f'{pipes / elements:.3f}' if triple.startswith('x86') else ''} "
+                          f"| {sim / elements:.3f} | {measured} | {share} |")
     if ghz:
         print(f"\nHost clock, measured: {ghz:.2f} GHz (cycles per element = ns per element times it).")
     return 0

@@ -17,15 +17,19 @@ target triple = "aarch64-unknown-linux-gnu"
 
 ; WIDE-LABEL: @below_only(
 ; WIDE:       call float @fastpow.cold.powf(float %c, float 0x4037B33340000000) #[[ATTR:[0-9]+]]
+; The failing lanes out of line: one call of a cold function a vector,
+; which loops over the run-time lane count.
 ; CHECK-LABEL: @below_only(
 ; CHECK:       vector.body:
+; CHECK:       call <vscale x 4 x float> @fastpow.cold.powf.Mx.lanes(<vscale x 4 x float> %{{.*}}, <vscale x 4 x float> splat (float 0x4037B33340000000), <vscale x 4 x i1> %{{.*}}, <vscale x 4 x float> poison)
+; CHECK:       fmul <vscale x 4 x float>
+; CHECK-NOT:   @fastpow.cold.powf(
+; CHECK:       ret void
+; CHECK-LABEL: define internal <vscale x 4 x float> @fastpow.cold.powf.Mx.lanes(
 ; CHECK:       fastpow.lanes:
 ; CHECK:       extractelement <vscale x 4 x i1>
 ; CHECK:       call float @powf(
 ; CHECK:       call i32 @llvm.vscale.i32()
-; CHECK:       fmul <vscale x 4 x float>
-; CHECK-NOT:   @fastpow.cold.powf
-; CHECK:       ret void
 define void @below_only(ptr noalias %out, ptr noalias %in, i64 %n) #0 {
 entry:
   br label %loop

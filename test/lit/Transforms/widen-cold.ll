@@ -18,18 +18,18 @@ target triple = "x86_64-unknown-linux-gnu"
 ; CHECK-LABEL: @below_only(
 ; CHECK:       vector.body:
 ; CHECK:       %[[OUT:.*]] = {{fcmp ugt <4 x float>|xor <4 x i1>}}
-; One check per vector; the lanes outside [0, 1] call powf one by one.
+; One check per vector; the lanes outside [0, 1] call powf one by one, out
+; of line (a cold function the vector calls once: the loop spills around
+; that call only, not around each powf).
 ; CHECK:       %[[ANY:.*]] = call i1 @llvm.vector.reduce.or.v4i1(<4 x i1> %[[OUT]])
-; CHECK-NEXT:  br i1 %[[ANY]], label %fastpow.lanes, label %{{.*}}, !prof
-; CHECK:       fastpow.lanes:
-; CHECK:       %[[LANE:.*]] = extractelement <4 x i1> %[[OUT]], i32 %fastpow.lane
-; CHECK-NEXT:  br i1 %[[LANE]], label %fastpow.lane.call, label %fastpow.lane.next
-; CHECK:       fastpow.lane.call:
-; CHECK:       call float @powf(float %{{.*}}, float %{{.*}}), !fastpow.cold
+; CHECK-NEXT:  br i1 %[[ANY]], label %{{.*}}, label %{{.*}}, !prof
+; CHECK:       %[[BITS:.*]] = bitcast <4 x i1> %[[OUT]] to i4
+; CHECK-NEXT:  %[[MASK:.*]] = zext i4 %[[BITS]] to i8
+; CHECK-NEXT:  call <4 x float> @fastpow.cold.powf.M4.lanes(<4 x float> %{{.*}}, <4 x float> splat (float 0x4037B33340000000), i8 %[[MASK]], <4 x float> poison)
 ; The fast path, four lanes at once; the failed lanes take powf's values.
 ; CHECK:       fmul <4 x float> %{{.*}}, {{.*}}0x4037B33340000000
 ; CHECK:       select <4 x i1> %[[OUT]]
-; CHECK-NOT:   fastpow.cold.powf
+; CHECK-NOT:   @fastpow.cold.powf(
 ; SCALAR-LABEL: @below_only(
 ; SCALAR:       fastpow.libcall:
 ; SCALAR-NEXT:  %{{.*}} = call float @powf(float %c, float 0x4037B33340000000), !fastpow.cold
@@ -90,3 +90,10 @@ exit:
 
 declare float @powf(float, float) nounwind
 declare float @llvm.maxnum.f32(float, float)
+
+; The failing lanes, one loop over the mask's set bits (its branches follow
+; the number of failing lanes), each lane's arguments frozen.
+; CHECK-LABEL: define internal <4 x float> @fastpow.cold.powf.M4.lanes(
+; CHECK:       call i8 @llvm.cttz.i8(
+; CHECK:       freeze float
+; CHECK:       call float @powf(float %{{.*}}, float %{{.*}}), !fastpow.cold
