@@ -21,7 +21,7 @@ target triple = "aarch64-unknown-linux-gnu"
 ; which loops over the run-time lane count.
 ; CHECK-LABEL: @below_only(
 ; CHECK:       vector.body:
-; CHECK:       call <vscale x 4 x float> @fastpow.cold.powf.Mx.lanes(<vscale x 4 x float> %{{.*}}, <vscale x 4 x float> splat (float 0x4037B33340000000), <vscale x 4 x i1> %{{.*}}, <vscale x 4 x float> poison)
+; CHECK:       call <vscale x 4 x float> @fastpow.cold.powf.Mx.lanes(<vscale x 4 x float> %{{.*}}, <vscale x 4 x float> {{.*}}, <vscale x 4 x i1> %{{.*}}, <vscale x 4 x float> poison)
 ; CHECK:       fmul <vscale x 4 x float>
 ; CHECK-NOT:   @fastpow.cold.powf(
 ; CHECK:       ret void

@@ -25,7 +25,7 @@ target triple = "x86_64-unknown-linux-gnu"
 ; CHECK-NEXT:  br i1 %[[ANY]], label %{{.*}}, label %{{.*}}, !prof
 ; CHECK:       %[[BITS:.*]] = bitcast <4 x i1> %[[OUT]] to i4
 ; CHECK-NEXT:  %[[MASK:.*]] = zext i4 %[[BITS]] to i8
-; CHECK-NEXT:  call <4 x float> @fastpow.cold.powf.M4.lanes(<4 x float> %{{.*}}, <4 x float> splat (float 0x4037B33340000000), i8 %[[MASK]], <4 x float> poison)
+; CHECK-NEXT:  call <4 x float> @fastpow.cold.powf.M4.lanes(<4 x float> %{{.*}}, <4 x float> {{splat \(float 0x4037B33340000000\)|<float 0x4037B33340000000, .*>}}, i8 %[[MASK]], <4 x float> poison)
 ; The fast path, four lanes at once; the failed lanes take powf's values.
 ; CHECK:       fmul <4 x float> %{{.*}}, {{.*}}0x4037B33340000000
 ; CHECK:       select <4 x i1> %[[OUT]]
