@@ -34,7 +34,7 @@ ISAS = [
     ("AVX-512", ["--target=x86_64-linux-gnu", "-march=znver5"], ["znver5"], "native", 0),
     ("AVX-512", ["--target=x86_64-linux-gnu", "-march=sapphirerapids"], ["sapphirerapids"], None, 0),
     ("AVX2", ["--target=x86_64-linux-gnu", "-march=x86-64-v3"], ["znver3", "znver5"], "v3", 0),
-    ("SSE2", ["--target=x86_64-linux-gnu"], ["znver3"], "O3", 0),
+    ("SSE2", ["--target=x86_64-linux-gnu"], ["znver3", "znver5"], "O3", 0),
     ("NEON", ["--target=aarch64-linux-gnu", "-mcpu=neoverse-v2"], ["neoverse-v2"], None, 1),
     ("SVE", ["--target=aarch64-linux-gnu", "-mcpu=neoverse-v1"], ["neoverse-v1"], None, 2),
     ("RVV", ["--target=riscv64-linux-gnu", "-mcpu=spacemit-x60"], ["spacemit-x60"], None, 4),
