@@ -175,7 +175,7 @@ std::string marginText(double MinGain, bool Calibrated) {
 
 std::string totalMarginText(double MinGain) {
   return formatv("; it must be predicted at least {0:F2}x faster (min-gain {1} times {2:F2}, "
-                 "the model's worst error: the total form's four vector lanes are not "
+                 "the model's worst error: the total form's four x86 vector lanes are not "
                  "calibrated by timing)",
                  scalarMinGain(false, MinGain), MinGain, UncalibratedModelError)
       .str();

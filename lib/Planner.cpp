@@ -393,11 +393,13 @@ static Decision costed(const PowCall &P, Plan Pl, const TargetTransformInfo &TTI
     double PerLane = VF > 1 && !Pl.row().targetOnly()
                          ? CostOf(VF).Throughput / VF
                          : HUGE_VAL;
-    // The total form's four lanes carry the model's error too: on SSE2 (no
-    // min, max or abs instructions) TTI predicts 1.31x to 1.36x where timing
-    // gives 1.06x, and 0.83x on inputs whose special cases libm takes
-    // quickly (29% outside [0, 1]); at 8 lanes (AVX2) it was within 10%.
-    bool LaneCalibrated = Pl.How != Strategy::Total || VF > 4;
+    // The total form's four x86 lanes carry the model's error too: on SSE2
+    // (no min, max or abs instructions) TTI predicts 1.31x to 1.36x where
+    // timing gives 1.06x, and 0.83x on inputs whose special cases libm
+    // takes quickly (29% outside [0, 1]); at 8 lanes (AVX2) it was within
+    // 10%. (NEON and SVE have those instructions; nothing was timed there.)
+    bool LaneCalibrated = Pl.How != Strategy::Total || VF > 4 ||
+                          !compat::targetTriple(*F.getParent()).isX86();
     if (PerLane * scalarMinGain(LaneCalibrated, Ctx.MinGain) <= Pl.CallCost) {
       if (Ctx.LeaveChoices)
         return Decision::leave("LaterRun", "it pays only if the loop vectorizes, which "

@@ -115,7 +115,7 @@ exit:
 
 ; The total form's four SSE lanes: TTI predicts about 1.3x, timing about
 ; 1.06x (0.83x on mixed inputs), so four lanes carry the model's error: left.
-; REMARK: remark: <unknown>:0:0: left 'powf' alone: the replacement would cost {{[0-9]+}} ({{[0-9]+}} per lane of 4) against the call's 35 on x86-64 (AMD and Intel) (reciprocal throughput); it must be predicted at least 2.29x faster (min-gain 1.25 times 1.83, the model's worst error: the total form's four vector lanes are not calibrated by timing)
+; REMARK: remark: <unknown>:0:0: left 'powf' alone: the replacement would cost {{[0-9]+}} ({{[0-9]+}} per lane of 4) against the call's 35 on x86-64 (AMD and Intel) (reciprocal throughput); it must be predicted at least 2.29x faster (min-gain 1.25 times 1.83, the model's worst error: the total form's four x86 vector lanes are not calibrated by timing)
 ; CHECK-LABEL: @total_in_loop(
 ; CHECK:       call float @powf
 define void @total_in_loop(ptr noalias %out, ptr noalias %in, i64 %n) {
