@@ -162,22 +162,14 @@ const CallCostRow &callCostRow(const Function &F) {
   return CPU == "x86-64-v3" || CPU == "x86-64-v4" ? AnyX86V3 : AnyX86;
 }
 
-std::string marginText(double MinGain, bool Calibrated) {
+std::string marginText(double MinGain, bool Calibrated, StringRef Uncalibrated) {
   std::string Gain;
   raw_string_ostream(Gain) << format("%g", MinGain);
   if (Calibrated)
     return "; it must be predicted at least " + Gain + "x faster (min-gain)";
   return formatv("; it must be predicted at least {0:F2}x faster (min-gain {1} times {2:F2}, "
-                 "the model's worst error, on a family not calibrated by timing)",
-                 scalarMinGain(false, MinGain), Gain, UncalibratedModelError)
-      .str();
-}
-
-std::string totalMarginText(double MinGain) {
-  return formatv("; it must be predicted at least {0:F2}x faster (min-gain {1} times {2:F2}, "
-                 "the model's worst error: the total form's four x86 vector lanes are not "
-                 "calibrated by timing)",
-                 scalarMinGain(false, MinGain), MinGain, UncalibratedModelError)
+                 "the model's worst error{3})",
+                 scalarMinGain(false, MinGain), Gain, UncalibratedModelError, Uncalibrated)
       .str();
 }
 

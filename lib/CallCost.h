@@ -74,9 +74,9 @@ inline double scalarMinGain(bool Calibrated, double MinGain) {
 
 /// "; it must be predicted at least ...x faster (...)", the end of a remark
 /// that leaves a scalar call (\p Calibrated false: the model's error too).
-std::string marginText(double MinGain, bool Calibrated);
-/// The same for the total form's four x86 vector lanes, which carry the model's error.
-std::string totalMarginText(double MinGain);
+/// \p Uncalibrated says what the timing did not calibrate.
+std::string marginText(double MinGain, bool Calibrated,
+                       llvm::StringRef Uncalibrated = ", on a family not calibrated by timing");
 
 } // namespace fastpow
 

@@ -376,9 +376,11 @@ static Decision costed(const PowCall &P, Plan Pl, const TargetTransformInfo &TTI
                            "the replacement would cost " + costText(Pl.FastCost) + PerLane +
                                " against the call's " + costText(Pl.CallCost) + " on " +
                                Row.Family + " (reciprocal throughput)" +
-                               (PerLane.empty() ? marginText(Ctx.MinGain, Row.Calibrated)
-                                : LaneCalibrated ? marginText(Ctx.MinGain, true)
-                                                 : totalMarginText(Ctx.MinGain)));
+                               (PerLane.empty()
+                                    ? marginText(Ctx.MinGain, Row.Calibrated)
+                                    : marginText(Ctx.MinGain, LaneCalibrated,
+                                                 ": the total form's four x86 vector lanes "
+                                                 "are not calibrated by timing")));
   };
   if (Ctx.InLoop && Lanes == 1 && !ScalarPays && Ctx.ScalarLoop)
     if (std::string Why = Ctx.ScalarLoop(); !Why.empty())

@@ -138,6 +138,14 @@ std::string fmt(const char *F, double V) {
   return Buf;
 }
 
+/// A table cell of three channels: "R, G, B" levels, or "R, G, B dB".
+std::string levels(const int E[3]) {
+  return std::to_string(E[0]) + ", " + std::to_string(E[1]) + ", " + std::to_string(E[2]);
+}
+std::string decibels(const double P[3]) {
+  return fmt("%.2f", P[0]) + ", " + fmt("%.2f", P[1]) + ", " + fmt("%.2f", P[2]) + " dB";
+}
+
 /// The deferred builds: the lighting pass compiled plainly and with
 /// -fast-specular at the defaults, under one set of flags.
 struct DeferredBuild {
@@ -178,9 +186,8 @@ void deferredRows(const fp_scene &S, const std::string &Name,
       Differ += A[I] != PerPixel[I];
     double MA = median(TA), MB = median(TB);
     Table << "| " << Name << " | " << D.Flags << " | " << fmt("%.3f", MA) << " / " << fmt("%.3f", MB)
-          << " ms | " << fmt("%.2fx", MA / MB) << " | " << C.MaxErr[0] << ", " << C.MaxErr[1]
-          << ", " << C.MaxErr[2] << " | " << fmt("%.2f", C.PSNR[0]) << ", " << fmt("%.2f", C.PSNR[1])
-          << ", " << fmt("%.2f", C.PSNR[2]) << " dB | "
+          << " ms | " << fmt("%.2fx", MA / MB) << " | " << levels(C.MaxErr) << " | "
+          << decibels(C.PSNR) << " | "
           << (Differ ? std::to_string(Differ) + " bytes differ" : std::string("equal")) << " |\n";
   }
 }
@@ -275,15 +282,10 @@ int main(int argc, char **argv) {
     if (Sc->Materials.size() == 1)
       for (const PaperFigures &P : Paper)
         if (P.S == Sc->Materials[0].Lo)
-          PaperCol = std::to_string(P.MaxErr[0]) + ", " + std::to_string(P.MaxErr[1]) + ", " +
-                     std::to_string(P.MaxErr[2]) + "; " + fmt("%.2f", P.PSNR[0]) + ", " +
-                     fmt("%.2f", P.PSNR[1]) + ", " + fmt("%.2f", P.PSNR[2]) + " dB";
+          PaperCol = levels(P.MaxErr) + "; " + decibels(P.PSNR);
     double MA = median(TA), MB = median(TB);
     Table << "| " << Name << " | " << Shaded << " (" << ShadedA << " / " << ShadedB << ") | "
-          << C.MaxErr[0] << ", " << C.MaxErr[1] << ", " << C.MaxErr[2] << " | "
-          << fmt("%.2f", C.PSNR[0]) << ", " << fmt("%.2f", C.PSNR[1]) << ", "
-          << fmt("%.2f", C.PSNR[2]) << " dB | " << fmt("%.2f", C.PSNRWhole[0]) << ", "
-          << fmt("%.2f", C.PSNRWhole[1]) << ", " << fmt("%.2f", C.PSNRWhole[2]) << " dB | "
+          << levels(C.MaxErr) << " | " << decibels(C.PSNR) << " | " << decibels(C.PSNRWhole) << " | "
           << (PaperCol.empty() ? "-" : PaperCol) << " | " << fmt("%.3f", MA) << " / "
           << fmt("%.3f", MB) << " ms (" << fmt("%.2fx", MA / MB) << ") |\n";
     deferredRows(S, Name, A, Deferred);
