@@ -83,7 +83,7 @@ std::string exponentText(const Plan &Pl) {
   return Text;
 }
 
-std::string guardText(const Plan &Pl) {
+std::string checksText(const Plan &Pl) {
   SmallVector<std::string, 4> Checks;
   if (Pl.GuardLow)
     Checks.push_back("x >= 0");
@@ -99,7 +99,11 @@ std::string guardText(const Plan &Pl) {
                          ? ((Pl.GuardExponentAboveZero ? "s > " : "s >= ") + Low).str()
                          : (Low + LowOp + " < " + str(format("%g", Limit))).str());
   }
-  return "guarded by " + join(Checks, ", ") + "; the original call otherwise";
+  return join(Checks, ", ");
+}
+
+std::string guardText(const Plan &Pl) {
+  return "guarded by " + checksText(Pl) + "; the original call otherwise";
 }
 
 /// The pieces the emitted code leaves out because the facts settle them.
@@ -163,6 +167,10 @@ OptimizationRemark transformedRemark(const PowCall &P, const Plan &Pl, bool InLo
       R << ". In a loop the cold call stays vectorizable: a vectorized loop "
            "checks each vector once and calls '"
         << P.Name << "' only for the lanes outside the domain";
+    if (Pl.How == Strategy::Total && Pl.DomainFastPath && Pl.Shared)
+      R << ". Vectorized, a vector whose lanes all pass "
+        << ore::NV("FastPathChecks", checksText(Pl))
+        << " takes the inline-fmul sequence alone (the same bits there)";
     if (Pl.How == Strategy::Datapath || Pl.How == Strategy::Total)
       R << ". " << ore::NV("Instructions", Pl.Instructions) << " instructions; cost "
         << ore::NV("Cost", unsigned(Pl.FastCost)) << " against the call's "

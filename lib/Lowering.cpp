@@ -171,7 +171,10 @@ Value *emitTotal(IRBuilderBase &B, const PowCall &P, const Plan &Pl) {
   Type *WordTy = withShapeOf(B.getInt32Ty(), X->getType());
   IRBuilderOps O(B, WordTy);
   Value *XBits = B.CreateBitCast(X, WordTy, "fastpow.x");
-  Value *SBits = B.CreateBitCast(P.exponent(), WordTy, "fastpow.s");
+  // The plan's constant, also where the exponent arrives as an argument
+  // (a shared helper's vector variant).
+  Value *S = floatExponent(B, P, Pl, X->getType());
+  Value *SBits = B.CreateBitCast(S, WordTy, "fastpow.s");
   Value *R = fastpowTotalBits(O, XBits, SBits, Pl.Facts);
   return B.CreateBitCast(R, X->getType(), "fastpow");
 }
@@ -248,6 +251,31 @@ LaneChecks emitLaneChecks(IRBuilderBase &B, const PowCall &P, const Plan &Pl) {
     Acc = Acc ? B.CreateAnd(Acc, Check) : Check;
   }
   return C;
+}
+
+Value *emitTotalOnVectors(IRBuilderBase &B, const PowCall &P, const Plan &Pl, Value *Active) {
+  LaneChecks C = emitLaneChecks(B, P, Pl);
+  if (!C.Lanes)
+    return emitDatapath(B, P, Pl.domainPlan());
+  Value *Outside = B.CreateNot(C.Lanes, "fastpow.outside");
+  if (Active)
+    Outside = B.CreateAnd(Outside, Active, "fastpow.outside.active");
+  Value *Any = B.CreateOrReduce(Outside);
+  Instruction *TotalTerm, *FastTerm;
+  SplitBlockAndInsertIfThenElse(Any, &*B.GetInsertPoint(), &TotalTerm, &FastTerm);
+  TotalTerm->getParent()->setName("fastpow.total");
+  FastTerm->getParent()->setName("fastpow.fast");
+  B.SetInsertPoint(TotalTerm);
+  Value *Total = emitTotal(B, P, Pl);
+  B.SetInsertPoint(FastTerm);
+  Value *Fast = emitDatapath(B, P, Pl.domainPlan());
+  BasicBlock *Join = TotalTerm->getSuccessor(0);
+  Join->setName("fastpow.join");
+  B.SetInsertPoint(Join, Join->getFirstInsertionPt());
+  PHINode *R = B.CreatePHI(Fast->getType(), 2, "fastpow");
+  R->addIncoming(Total, TotalTerm->getParent());
+  R->addIncoming(Fast, FastTerm->getParent());
+  return R;
 }
 
 namespace {

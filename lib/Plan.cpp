@@ -23,8 +23,13 @@ std::string scalarCostText(const Plan &Pl) {
          Pl.CostFamily + " (reciprocal throughput)" + marginText(Pl.MinGain, Pl.CostCalibrated);
 }
 
+static void encodeFacts(raw_ostream &OS, const SiteFacts &F) {
+  OS << bit(F.BaseMayBeNegative) << bit(F.BaseMayBeAboveOne) << bit(F.BaseMayBeNaN)
+     << bit(F.BaseMayBeSubnormal) << bit(F.BaseMayBeZero) << bit(F.BaseMayBeOne)
+     << bit(F.ExponentMayBeZero) << bit(F.ZeroUnderflows);
+}
+
 std::string encodePlan(const Plan &Pl) {
-  const SiteFacts &F = Pl.Facts;
   SmallString<96> Text;
   raw_svector_ostream OS(Text);
   OS << "how=" << int(Pl.How) << ";double=" << bit(Pl.IsDouble)
@@ -33,9 +38,10 @@ std::string encodePlan(const Plan &Pl) {
      << ";wide=" << bit(Pl.Wide) << ";fused=" << bit(Pl.Fused) << ";guard=" << bit(Pl.GuardLow) << bit(Pl.GuardHigh)
      << bit(Pl.GuardNaN) << bit(Pl.GuardExponent) << bit(Pl.GuardExponentAtLeastOne)
      << bit(Pl.GuardExponentAboveZero)
-     << ";facts=" << bit(F.BaseMayBeNegative) << bit(F.BaseMayBeAboveOne)
-     << bit(F.BaseMayBeNaN) << bit(F.BaseMayBeSubnormal) << bit(F.BaseMayBeZero)
-     << bit(F.BaseMayBeOne) << bit(F.ExponentMayBeZero) << bit(F.ZeroUnderflows);
+     << ";facts=";
+  encodeFacts(OS, Pl.Facts);
+  OS << ";domain=" << bit(Pl.DomainFastPath) << ";dfacts=";
+  encodeFacts(OS, Pl.DomainFacts);
   return std::string(Text);
 }
 
@@ -49,7 +55,11 @@ std::optional<Plan> decodePlan(StringRef Text) {
       *Out[I] = V[I] == '1';
     return true;
   };
-  SiteFacts &F = Pl.Facts;
+  auto Facts = [&](StringRef V, SiteFacts &F) {
+    return Bits(V, {&F.BaseMayBeNegative, &F.BaseMayBeAboveOne, &F.BaseMayBeNaN,
+                    &F.BaseMayBeSubnormal, &F.BaseMayBeZero, &F.BaseMayBeOne,
+                    &F.ExponentMayBeZero, &F.ZeroUnderflows});
+  };
   unsigned Fields = 0;
   while (!Text.empty()) {
     auto [Field, Rest] = Text.split(';');
@@ -81,16 +91,18 @@ std::optional<Plan> decodePlan(StringRef Text) {
       Ok = Bits(V, {&Pl.GuardLow, &Pl.GuardHigh, &Pl.GuardNaN, &Pl.GuardExponent,
                     &Pl.GuardExponentAtLeastOne, &Pl.GuardExponentAboveZero});
     else if (K == "facts")
-      Ok = Bits(V, {&F.BaseMayBeNegative, &F.BaseMayBeAboveOne, &F.BaseMayBeNaN,
-                    &F.BaseMayBeSubnormal, &F.BaseMayBeZero, &F.BaseMayBeOne,
-                    &F.ExponentMayBeZero, &F.ZeroUnderflows});
+      Ok = Facts(V, Pl.Facts);
+    else if (K == "domain")
+      Ok = Bits(V, {&Pl.DomainFastPath});
+    else if (K == "dfacts")
+      Ok = Facts(V, Pl.DomainFacts);
     else
       Ok = false;
     if (!Ok)
       return std::nullopt;
     ++Fields;
   }
-  if (Fields != 11)
+  if (Fields != 13)
     return std::nullopt;
   return Pl;
 }

@@ -60,6 +60,14 @@ struct Plan {
   SiteFacts Facts;
   bool FromScene = false; // The scene file settled the base or exponent range.
 
+  /// The total form's fast path (Strategy::Total, in vector variants): a
+  /// vector whose lanes all pass the checks above (the guard the fmul
+  /// datapath would have had) takes that datapath alone, with these facts;
+  /// on its domain the total form has its bits (Datapath.h). Other vectors,
+  /// and scalar code, take the branch-free form.
+  bool DomainFastPath = false;
+  SiteFacts DomainFacts;
+
   // The cost model (Strategy::Datapath and Total): reciprocal throughput of
   // the emitted code per call, and of the library call it replaces.
   double FastCost = 0, CallCost = 0;
@@ -104,7 +112,21 @@ struct Plan {
     return rung(IsDouble ? RungId::Paper : Rung);
   }
 
-  bool guarded() const { return GuardLow || GuardHigh || GuardNaN || GuardExponent; }
+  /// Whether the fast path has a guard (the total form's checks choose
+  /// between two forms with the same bits on the checks' domain instead).
+  bool guarded() const {
+    return How != Strategy::Total && (GuardLow || GuardHigh || GuardNaN || GuardExponent);
+  }
+  /// The total form's fast path as a plan of its own: the fmul datapath
+  /// behind the same checks.
+  Plan domainPlan() const {
+    Plan D = *this;
+    D.How = Strategy::Datapath;
+    D.Rung = RungId::Fmul;
+    D.Facts = DomainFacts;
+    D.Wide = D.Fused = D.DomainFastPath = false;
+    return D;
+  }
 };
 
 /// A plan, or why there is none.

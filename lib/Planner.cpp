@@ -236,6 +236,26 @@ Decision planWithRung(const PowCall &P, Plan Pl, FPRange Base,
   bool TotalAllowed = Opts.Policy == MissingFactPolicy::Total && !Pl.IsDouble &&
                       !P.hasIntegerExponent() && withinBudget(rung(RungId::Fmul), Opts) &&
                       !KeepBelowOneExact;
+  // The total form, and where the exponent fits the fmul datapath, that
+  // datapath's guarded plan as its vectors' fast path (the same bits on the
+  // guard's domain).
+  auto TotalPlan = [&] {
+    Plan T = planTotal(Pl, Base);
+    FastpowOptions Guarded = Opts;
+    Guarded.Policy = MissingFactPolicy::Guard;
+    Decision D = planWithRung(P, Pl, Base, S, KeepBelowOneExact, Sc, RungId::Fmul, Guarded,
+                              [](const Plan &G) { return Decision::take(G); });
+    if (!D.MissedName) {
+      T.DomainFastPath = true;
+      T.GuardLow = D.P.GuardLow;
+      T.GuardHigh = D.P.GuardHigh;
+      T.GuardNaN = D.P.GuardNaN;
+      T.GuardExponent = D.P.GuardExponent;
+      T.GuardExponentAboveZero = D.P.GuardExponentAboveZero;
+      T.DomainFacts = D.P.Facts;
+    }
+    return costedPlan(T);
+  };
 
   // The exponent must fit the rung: constants below its limit (256 for
   // double), run-time exponents behind a guard. (Beyond 65536 the segment
@@ -245,7 +265,7 @@ Decision planWithRung(const PowCall &P, Plan Pl, FPRange Base,
     double Limit = Pl.IsDouble ? PaperCore.ExponentLimit : Row.ExponentLimit;
     if (!(*S > 0 && *S < Limit)) {
       if (TotalAllowed)
-        return costedPlan(planTotal(Pl, Base));
+        return TotalPlan();
       return Decision::leave(
           "ExponentOutOfRange",
           formatv("the exponent is outside (0, {0}) of rung '{1}'{2}", number(Limit), Row.Name,
@@ -266,7 +286,7 @@ Decision planWithRung(const PowCall &P, Plan Pl, FPRange Base,
     bool SceneFits = Sc && Sc->minExponent() >= (KeepBelowOneExact ? 1 : 0) &&
                      Sc->maxExponent() < Limit && !P.hasIntegerExponent();
     if (TotalAllowed && !SceneFits)
-      return costedPlan(planTotal(Pl, Base));
+      return TotalPlan();
     Pl.GuardExponent = !SceneFits;
     Pl.GuardExponentAtLeastOne = Pl.GuardExponent && KeepBelowOneExact;
     Pl.GuardExponentAboveZero = Pl.GuardExponent && !KeepBelowOneExact && !P.hasIntegerExponent();
@@ -277,7 +297,7 @@ Decision planWithRung(const PowCall &P, Plan Pl, FPRange Base,
     if (Opts.Policy == MissingFactPolicy::Leave)
       return Decision::leave("BaseNotInUnitInterval", baseGaps(Base));
     if (TotalAllowed)
-      return costedPlan(planTotal(Pl, Base));
+      return TotalPlan();
     // The lower check tests the sign bit (so -0 and, under DAZ, negative
     // subnormals take the call too); the upper one is an ordered compare,
     // which also rejects NaN.
@@ -408,11 +428,14 @@ static Decision costed(const PowCall &P, Plan Pl, const TargetTransformInfo &TTI
                                            "the optimizer's run of the pass decides");
       Pl.OnlyIfVectorized = Ctx.Defer;
       // powi's scalar exponent has no lane-wise variant: it stays inline, and
-      // so does the total form, whose many constants an out-of-line body
-      // reloads each call (on SSE2 it then lost to the call: 0.71x against
-      // 1.0x inline).
-      Pl.Shared = Pl.OnlyIfVectorized && Pl.How == Strategy::Datapath &&
-                  !P.hasIntegerExponent() && P.Call->getCalledFunction() != nullptr;
+      // so does a total form without the fmul datapath's fast path, whose
+      // many constants an out-of-line body reloads each call (on SSE2 it
+      // then lost to the call: 0.71x against 1.0x inline). With it, only
+      // the vector variant can branch on all of a vector's lanes.
+      bool Variants = Pl.How == Strategy::Datapath ||
+                      (Pl.How == Strategy::Total && Pl.DomainFastPath);
+      Pl.Shared = Pl.OnlyIfVectorized && Variants && !P.hasIntegerExponent() &&
+                  P.Call->getCalledFunction() != nullptr;
       return Decision::take(Pl);
     }
     return NotCheaper(VF > 1 ? " (" + costText(PerLane) + " per lane of " + std::to_string(VF) + ")"

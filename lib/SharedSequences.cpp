@@ -84,7 +84,8 @@ Function *createHelper(const PowCall &P, const Plan &Pl, StringRef Key, StringRe
 
 /// Writes the body of the variant \p V of helper \p H: the plan's sequence
 /// on vectors and, for a guard, the original call on the failing lanes
-/// (of a masked variant, those of its active lanes only).
+/// (of a masked variant, those of its active lanes only); for the total
+/// form with its fast path, the choice of form for the whole vector.
 bool defineVariant(Function &V, Function &H) {
   std::optional<Plan> Pl = decodePlan(H.getFnAttribute(PlanAttr).getValueAsString());
   CallInst *Cold = coldCallOf(H);
@@ -101,12 +102,18 @@ bool defineVariant(Function &V, Function &H) {
   auto *Stand = cast<CallInst>(B.CreateIntrinsic(Intrinsic::pow, {X->getType()}, {X, S}));
   std::optional<PowCall> P = recognizePow(*Stand);
   B.SetInsertPoint(Stand);
+  Value *Active = V.arg_size() == 3 ? V.getArg(2) : nullptr;
+  if (Pl->How == Strategy::Total && Pl->DomainFastPath) {
+    B.CreateRet(emitTotalOnVectors(B, *P, *Pl, Active));
+    Stand->eraseFromParent();
+    return true;
+  }
   Value *R = emitFastPath(B, *P, *Pl);
   if (Pl->guarded()) {
     LaneChecks C = emitLaneChecks(B, *P, *Pl);
     Value *Fail = B.CreateNot(C.Lanes, "fastpow.fail");
-    if (V.arg_size() == 3)
-      Fail = B.CreateAnd(Fail, V.getArg(2), "fastpow.fail.active");
+    if (Active)
+      Fail = B.CreateAnd(Fail, Active, "fastpow.fail.active");
     R = emitFailingLanes(B, V, *Cold, X, S, Fail, R);
   }
   B.CreateRet(R);

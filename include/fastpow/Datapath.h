@@ -71,6 +71,11 @@ constexpr uint32_t ExpK2 = 0u - 0x200000u;
 // Where the first and third lines of 2^eta meet: q = -ExpK2 / 2.
 constexpr uint32_t ExpFold = 0x100000u;
 
+// The segment cores' exponent limit (the fmul and wide rungs', Rungs.h):
+// from 65536 on, the log's last-ulp error next to 1 times s outgrows the
+// bound. 65536.0f's bits.
+constexpr uint32_t FmulExponentLimitBits = 0x47800000u;
+
 // Largest |x^s - pow(x, s)| over x in [0, 1], s in [0, 256), measured on
 // the grid in docs/ACCURACY.md (the paper reports 0.019217 on its own grid).
 constexpr double MaxAbsError = 0.0197;
@@ -325,25 +330,30 @@ typename Ops::Word fastpowBits(Ops &O, typename Ops::Word X,
 }
 
 /// 2^-T for a signed T = s * -log2|x| (the total form, any finite nonzero
-/// x and any s): the fmul core's product clamped on both sides. Below -128
-/// the result overflows to +inf; results under 2^-64 are formed 2^64 larger
-/// and scaled back by one multiply, so that subnormal results round as the
-/// hardware rounds them (and flush where it flushes).
+/// x and any s; \p SNeg: s < 0): the fmul core's product clamped on both
+/// sides. Below -128 the result overflows to +inf. For s > 0 (so |x| < 1)
+/// it is the fmul core's: T >= 126 underflows to +0. For s < 0 (|x| > 1)
+/// results under 2^-64 are formed 2^64 larger and scaled back by one
+/// multiply, so that subnormal results round as the hardware rounds them
+/// (and flush where it flushes). (For s > 0 and T in [64, 126) the scaled
+/// form gives the same bits: the fields' sum is linear in T.)
 template <class Ops>
 typename Ops::Word powOfNegLogSigned(Ops &O, typename Ops::Real NegLog,
-                                     typename Ops::Real S) {
+                                     typename Ops::Real S, typename Ops::Bool SNeg) {
   const uint32_t Bias = 129u << 23; // T + Bias is never negative.
   auto Product = O.name(O.fmul(NegLog, S), "fastpow.product");
   auto Below = O.minReal(Product, float(190u << 23));
   auto Clamped = O.maxReal(Below, -float(129u << 23));
   auto T = O.name(O.truncToWord(Clamped), "fastpow.t");
   auto Biased = O.add(T, O.lit(Bias));
-  auto Overflow = O.ult(Biased, O.lit(1u << 23));              // T < -128
-  auto Tiny = O.ult(O.lit(Bias + (64u << 23) - 1), Biased);   // T >= 64
+  auto Overflow = O.ult(Biased, O.lit(1u << 23));                              // T < -128
+  auto Tiny = O.andB(SNeg, O.ult(O.lit(Bias + (64u << 23) - 1), Biased));       // T >= 64
+  auto Underflow = O.andB(O.notB(SNeg), O.ult(O.lit(Bias + (126u << 23) - 1), Biased));
   auto Shifted = O.select(Tiny, O.sub(T, O.lit(64u << 23)), T);
   auto R = twoToMinus(O, Shifted);
   auto Scaled = O.fmul(O.bitsToReal(R), O.litReal(0x1p-64f));
   R = O.select(Tiny, O.realToBits(Scaled), R);
+  R = O.select(Underflow, O.lit(0), R);
   return O.select(Overflow, O.lit(0x7F800000u), R);
 }
 
@@ -590,15 +600,19 @@ typename Ops::Word fastpowTotalBits(Ops &O, typename Ops::Word X,
 
   // x^s = 2^-(s * -log2|x|), the log negative above 1: no reciprocal.
   // Within 2^-7 of 1 the segments' log is off by its last ulp, which an
-  // unbounded |s| would multiply: there it is (d + d^2/2 + d^3/3) / ln 2
-  // with d = 1 - |x| (exact), good to float rounding for every s.
+  // |s| of 65536 or more would multiply past the bound: there it is (d +
+  // d^2/2 + d^3/3) / ln 2 with d = 1 - |x| (exact), good to float rounding
+  // for every s. Below 65536 the segments stay, as in the fmul core, so
+  // that on [+0, 1] with s in (0, 65536) the form is fastpowFmulBits bit
+  // for bit (a vector of such lanes takes that path alone).
   auto SegmentLog = O.toReal(negLogOfFloat(O, Mag, F));
   auto D = O.fsubFrom(1.0f, O.bitsToReal(Mag));
   auto Series = O.fmul(D, O.faddConst(O.fmul(D, O.faddConst(O.fmulConst(D, 1.0f / 3), 0.5f)), 1.0f));
   auto SeriesLog = O.fmulConst(Series, float(0x1p23 / 0.69314718055994531));
-  auto NearOne = O.realAbsBelow(D, 0x1p-7f);
+  auto SBeyondFmul = O.ult(O.lit(k::FmulExponentLimitBits - 1), SMag); // |s| >= 65536
+  auto NearOne = O.andB(O.realAbsBelow(D, 0x1p-7f), SBeyondFmul);
   auto NegLog = O.selectReal(NearOne, SeriesLog, SegmentLog);
-  auto R = powOfNegLogSigned(O, NegLog, O.bitsToReal(SBits));
+  auto R = powOfNegLogSigned(O, NegLog, O.bitsToReal(SBits), SNeg);
   // |x| = 0 and |x| = inf: 0 or inf by the sign of s (s = 0 comes last).
   auto Invert = SNeg; // Which side of 1 x^(+-inf) goes to (below).
   if (F.BaseMayBeZero) {

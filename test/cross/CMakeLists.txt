@@ -42,10 +42,12 @@ function(fastpow_cross_exec)
       set(file ${exec}/ExecTest.cpp)
       set(extra -DFASTPOW_EXEC_FUSED)
     endif()
+    # (The depfile: the headers too, Datapath.h above all.)
     add_custom_command(OUTPUT ${out}/${src}.o
       COMMAND ${FASTPOW_CLANG} ${cc} -O2 -x c++ -std=c++17 ${extra} -I${CMAKE_SOURCE_DIR}/include
-              -c ${file} -o ${out}/${src}.o
-      DEPENDS ${file} COMMENT "Compiling ${src} for ${X_NAME}" VERBATIM)
+              -MD -MF ${out}/${src}.o.d -c ${file} -o ${out}/${src}.o
+      DEPENDS ${file} DEPFILE ${out}/${src}.o.d
+      COMMENT "Compiling ${src} for ${X_NAME}" VERBATIM)
     list(APPEND objects ${out}/${src}.o)
   endforeach()
   add_custom_command(OUTPUT ${out}/exec-test

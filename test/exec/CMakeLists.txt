@@ -40,6 +40,11 @@ function(fastpow_exec_kernels)
          ${budget})
   kernel(kernels_std_libm kernels_std.cpp libm -O2)
   kernel(kernels_total_fast kernels_total.c fast -O2 ${fast} -mllvm -fast-specular-policy=total)
+  # The total form in loops as users build them: the cost model on (its
+  # margin low, so that every vector width takes it), vector variants that
+  # branch on the whole vector.
+  kernel(kernels_total_loops kernels_total_loops.c total_loops -O2 -mllvm -fast-specular
+         -mllvm -fast-specular-policy=total -mllvm -fast-specular-min-gain=0.5)
   # The cost model on, as users build: loop choices resolved both ways.
   kernel(kernels_choice_vec kernels_choice.c choice_vec -O2 -mllvm -fast-specular)
   kernel(kernels_choice_scalar kernels_choice.c choice_scalar -O2 -fno-vectorize
@@ -62,8 +67,14 @@ fastpow_compile_kernel(OUTPUT ${out}/kernels_poly5fma.o SOURCE ${dir}/kernels.c
 fastpow_compile_kernel(OUTPUT ${out}/kernels_std_poly5fma.o SOURCE ${dir}/kernels_std.cpp
   PREFIX poly5fma FLAGS -O2 -march=haswell -mllvm -fast-specular -mllvm -fast-specular-cost-model=false
   -mllvm -fast-specular-variant=poly5 ${budget})
+# The total form's loops at AVX2's eight lanes (run where the CPU has it),
+# where a run-time exponent's form clears the margin too (at SSE's four it
+# does not).
+fastpow_compile_kernel(OUTPUT ${out}/kernels_total_loops_v3.o SOURCE ${dir}/kernels_total_loops.c
+  PREFIX total_loops_v3 FLAGS -O2 -march=x86-64-v3 -mllvm -fast-specular
+  -mllvm -fast-specular-policy=total -mllvm -fast-specular-min-gain=0.5)
 add_executable(fastpow_exec_test ExecTest.cpp ${kernel_objects}
-  ${out}/kernels_poly5fma.o ${out}/kernels_std_poly5fma.o)
+  ${out}/kernels_poly5fma.o ${out}/kernels_std_poly5fma.o ${out}/kernels_total_loops_v3.o)
 target_link_libraries(fastpow_exec_test PRIVATE fastpow_runtime m Threads::Threads)
 if(FASTPOW_SANITIZE)
   add_test(NAME exec-bit-exact COMMAND fastpow_exec_test --quick)

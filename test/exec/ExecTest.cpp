@@ -21,7 +21,9 @@
 #include <cstdlib>
 #include <cstring>
 #include <functional>
+#include <iterator>
 #include <random>
+#include <string>
 #include <tuple>
 #include <vector>
 
@@ -94,6 +96,15 @@ CHOICE_DECLARE(choice_vec)
 CHOICE_DECLARE(choice_scalar)
 float fast_total_any(float);
 float fast_total_runtime(float, float);
+#define TOTAL_LOOPS_DECLARE(P)                                                 \
+  void P##_unclamped(float *, const float *, int);                             \
+  void P##_below_only(float *, const float *, int);                            \
+  void P##_invariant(float *, const float *, int, float);                      \
+  void P##_per_element(float *, const float *, const float *, int);
+TOTAL_LOOPS_DECLARE(total_loops)
+#ifndef FASTPOW_EXEC_FUSED
+TOTAL_LOOPS_DECLARE(total_loops_v3)
+#endif
 }
 
 namespace {
@@ -556,6 +567,102 @@ void checkTotal(const std::vector<float> &In) {
   }
 }
 
+/// One build of kernels_total_loops.c, and whether its loops take the total
+/// form (else their calls went back to libm): those with a constant
+/// exponent, and those with a run-time one.
+struct TotalLoops {
+  const char *Name;
+  bool ConstantTaken, RuntimeTaken;
+  void (*Unclamped)(float *, const float *, int), (*BelowOnly)(float *, const float *, int);
+  void (*Invariant)(float *, const float *, int, float);
+  void (*PerElement)(float *, const float *, const float *, int);
+};
+#define TOTAL_LOOPS(P, C, R)                                                   \
+  TotalLoops { #P, C, R, P##_unclamped, P##_below_only, P##_invariant, P##_per_element }
+
+/// The builds: the target's default and, on an x86-64 CPU with AVX2, the
+/// x86-64-v3 one. At x86's four SSE lanes a run-time exponent's total form
+/// does not clear the margin (its lanes carry the model's error), so those
+/// loops go back to libm; a RISC-V without V keeps every loop scalar.
+std::vector<TotalLoops> totalLoopBuilds() {
+#if defined(__x86_64__)
+  std::vector<TotalLoops> All = {TOTAL_LOOPS(total_loops, true, false)};
+#else
+  std::vector<TotalLoops> All = {TOTAL_LOOPS(total_loops, VecLoopsVectorize, VecLoopsVectorize)};
+#endif
+#ifndef FASTPOW_EXEC_FUSED
+  if (__builtin_cpu_supports("avx2") && __builtin_cpu_supports("fma") &&
+      __builtin_cpu_supports("bmi2"))
+    All.push_back(TOTAL_LOOPS(total_loops_v3, true, true));
+  else
+    std::printf("-- no AVX2 on this CPU: the x86-64-v3 total loops are not run\n");
+#endif
+  return All;
+}
+
+/// The total form in vectorized loops (kernels_total_loops.c): vectors wholly
+/// in the fmul datapath's domain, vectors with one lane outside it (at each
+/// position in turn, of every kind: -0, negative, above 1, infinities, NaN),
+/// random bits; and per-element exponents likewise. Every element, the
+/// scalar remainder's too (the count is odd), has the reference's bits;
+/// where the loops stay scalar the calls go back to libm.
+void checkTotalLoops(const TotalLoops &L, const std::vector<float> &All) {
+  std::mt19937 Rng(20261222);
+  std::uniform_int_distribution<uint32_t> Unit(0, 0x3F800000), Any;
+  std::uniform_real_distribution<float> Exponent(0.0f, 300.0f);
+  const float Outside[] = {-0.0f, -0.5f, -1.0f, -3.0f, 1.0000001f, 2.0f, 1e30f,
+                           INFINITY, -INFINITY, NAN, -NAN, -1e-45f};
+  const float OddExponents[] = {0.0f, -0.0f, -1.0f, -6.35f, 65536.0f, 1e6f, 1e-45f,
+                                INFINITY, -INFINITY, NAN, 3.0f, 1.0f};
+  const size_t N = 64 * 3001 + 13;
+  std::vector<float> X(N), S(N);
+  for (size_t I = 0; I < N; ++I) {
+    size_t Block = I / 64;
+    X[I] = Block % 3 == 2 ? floatOf(Any(Rng)) : floatOf(Unit(Rng));
+    S[I] = Exponent(Rng);
+  }
+  for (size_t Block = 0; Block * 64 < N; Block += 3) {
+    size_t Lane = Block * 64 + 64 + (Block / 3) % 64; // A block of kind 1.
+    if (Lane < N) {
+      X[Lane] = Outside[(Block / 3) % std::size(Outside)];
+      S[Lane] = OddExponents[(Block / 3) % std::size(OddExponents)];
+    }
+  }
+  X.insert(X.end(), All.begin(), All.begin() + upTo(All, 200001));
+  S.resize(X.size(), 6.35f);
+  std::uniform_int_distribution<size_t> Pick(0, std::size(OddExponents) - 1);
+  for (size_t I = N; I < S.size(); I += 97)
+    S[I] = OddExponents[Pick(Rng)];
+  auto Want = [](bool Taken) {
+    return [=](float Base, float E) { return Taken ? fastpowf_total(Base, E) : ::powf(Base, E); };
+  };
+  auto Constant = Want(L.ConstantTaken), Runtime = Want(L.RuntimeTaken);
+  const char *ConstantWhat = L.ConstantTaken ? "total loops: reference" : "total loops: libm";
+  const char *RuntimeWhat = L.RuntimeTaken ? "total loops: reference" : "total loops: libm";
+  auto Named = [&](const char *Row) { return std::string(L.Name) + " " + Row; };
+  expectRowBits(ConstantWhat, Named("unclamped").c_str(), X, L.Unclamped,
+                [&](size_t, float V) { return Constant(V, 20.3f); });
+  // fmaxf(x, 0) is taken for never NaN, as LLVM takes NaNs for quiet
+  // (BaseRange.cpp): AArch64's fmaxnm quiets a signaling NaN instead of
+  // returning 0, so its bases here are quiet NaNs.
+  std::vector<float> Quiet(X);
+  for (float &V : Quiet)
+    if (std::isnan(V))
+      V = floatOf(bitsOf(V) | 0x00400000u);
+  expectRowBits(ConstantWhat, Named("below_only").c_str(), Quiet, L.BelowOnly,
+                [&](size_t, float V) { return Constant(fast_max0(V), 23.7f); });
+  for (float E : {6.35f, 0.5f, 65535.99f, 65536.0f, 0.0f, -2.5f, NAN}) {
+    char Row[40];
+    std::snprintf(Row, sizeof Row, "invariant s=%.9g", E);
+    expectRowBits(RuntimeWhat, Named(Row).c_str(), X,
+                  [&](float *O, const float *I, int Count) { L.Invariant(O, I, Count, E); },
+                  [&](size_t, float V) { return Runtime(V, E); });
+  }
+  expectRowBits(RuntimeWhat, Named("per_element").c_str(), X,
+                [&](float *O, const float *I, int Count) { L.PerElement(O, I, S.data(), Count); },
+                [&](size_t K, float V) { return Runtime(V, S[K]); });
+}
+
 void checkErrno() {
   // A transformed call does not set errno; the guard's cold call (libm)
   // still does where it runs.
@@ -634,6 +741,8 @@ int main(int argc, char **argv) {
   expectSameBits("without flag == libm powf", "std_pow", In, libm_std_pow,
                  [](float D) { return ::powf(D > 0.f ? D : 0.f, 47.3f); });
   checkTotal(In);
+  for (const TotalLoops &L : totalLoopBuilds())
+    checkTotalLoops(L, In);
   checkLoopChoices(In);
   checkScope(In);
   checkErrno();

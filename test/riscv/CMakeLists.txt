@@ -27,11 +27,12 @@ set(budget -mllvm -fast-specular-max-abs-error=0.02)
 # The runtime, as runtime/CMakeLists.txt builds it.
 set(runtime_objects)
 foreach(src fastpow xfastpow_emulation)
+  # (The depfile: the headers too, Datapath.h above all.)
   add_custom_command(OUTPUT ${out}/rt_${src}.o
     COMMAND ${FASTPOW_CLANG} ${rv} -x c++ -std=c++17 -ffp-contract=off -fno-fast-math
-            -I${CMAKE_SOURCE_DIR}/include -c ${CMAKE_SOURCE_DIR}/runtime/${src}.cpp
-            -o ${out}/rt_${src}.o
-    DEPENDS ${CMAKE_SOURCE_DIR}/runtime/${src}.cpp
+            -I${CMAKE_SOURCE_DIR}/include -MD -MF ${out}/rt_${src}.o.d
+            -c ${CMAKE_SOURCE_DIR}/runtime/${src}.cpp -o ${out}/rt_${src}.o
+    DEPENDS ${CMAKE_SOURCE_DIR}/runtime/${src}.cpp DEPFILE ${out}/rt_${src}.o.d
     COMMENT "Compiling the runtime's ${src}.cpp for riscv64" VERBATIM)
   list(APPEND runtime_objects ${out}/rt_${src}.o)
 endforeach()

@@ -139,18 +139,48 @@ TEST(Total, SignOnlyForOddIntegers) {
 }
 
 // No reciprocal: results from 2^126 to the top of float's range stay
-// finite, those below 2^-126 are subnormal rather than 0, and no
+// finite, those below 2^-126 of bases above 1 are subnormal rather than 0
+// (below 1 they underflow to +0, as in the fmul core), and no
 // intermediate is subnormal (so FTZ/DAZ cannot turn 1e38^0.25 into inf).
 TEST(Total, WholeRangeOfResults) {
   EXPECT_NEAR(fastpowf_total(2.0f, 127.0f), 0x1p127, 0x1p127 * 1e-6);
   EXPECT_NEAR(fastpowf_total(FLT_MAX, 1.0f), FLT_MAX, FLT_MAX * 1e-6);
   EXPECT_NEAR(fastpowf_total(2.0f, -130.0f), 0x1p-130, 0x1p-130 * 1e-6);
+  EXPECT_NEAR(fastpowf_total(-2.0f, -131.0f), -0x1p-131, 0x1p-131 * 1e-6);
+  EXPECT_EQ(bitsOf(fastpowf_total(0.5f, 126.5f)), 0u);
+  EXPECT_EQ(bitsOf(fastpowf_total(0.5f, 125.5f)), bitsOf(fastpowf_fmul(0.5f, 125.5f)));
   EXPECT_NEAR(fastpowf_total(1e38f, 0.25f), std::pow(1e38, 0.25), 1e9 * 0.05);
   EXPECT_EQ(fastpowf_total(4.0f, 65.0f), INFINITY);
   EXPECT_EQ(bitsOf(fastpowf_total(0.5f, 151.0f)), 0u);
   // Next to 1 the log is a series, good for any s: no saturation either.
   EXPECT_EQ(fastpowf_total(1.0f - 0x1p-24f, FLT_MAX), 0.0f);
   EXPECT_EQ(fastpowf_total(1.0f + 0x1p-23f, -FLT_MAX), 0.0f);
+}
+
+// On [+0, 1] with s in (0, 65536), the fmul core's domain, the total form
+// is fastpowf_fmul bit for bit: a vector whose lanes all lie there takes
+// the fmul core's sequence alone (DESIGN.md). Every subnormal and the
+// 2^21 floats below 1 (where the total form's series would start) for two
+// exponents, a stride of the rest for many, and the ends of the range.
+TEST(Total, IsTheFmulCoreOnItsDomain) {
+  auto Check = [](uint32_t B, float S) {
+    float X = floatOf(B);
+    ASSERT_EQ(bitsOf(fastpowf_total(X, S)), bitsOf(fastpowf_fmul(X, S)))
+        << "x bits " << B << " s " << S;
+  };
+  for (float S : {0.75f, 6.35f})
+    for (uint32_t B = 0; B <= k::MinNormalBits; ++B)
+      Check(B, S);
+  for (float S : {0x1p-20f, 0.3f, 1.0f, 23.7f, 65535.996f})
+    for (uint32_t B = k::OneBits - (1u << 21); B <= k::OneBits; ++B)
+      Check(B, S);
+  for (float S : {0x1p-149f, 0x1p-20f, 0.3f, 0.999f, 1.0f, 1.25f, 6.35f, 10.0f, 23.7f, 60.0f,
+                  126.0f, 255.5f, 1000.0f, 4096.0f, 40000.0f, 65535.996f})
+    for (uint32_t B = 0; B <= k::OneBits; B += 4099)
+      Check(B, S);
+  for (float S : {0x1p-149f, 1.0f, 65535.996f})
+    for (uint32_t B : {0u, 1u, k::MinNormalBits, k::OneBits - 1, k::OneBits})
+      Check(B, S);
 }
 
 // The bound on [0, 1] holds for every s, 65536 and far beyond included,
