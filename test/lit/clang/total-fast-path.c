@@ -34,7 +34,7 @@ void invariant(float *restrict out, const float *restrict in, int n, float s) {
 // The vector variant: one test of all lanes (sign bit clear, x <= 1).
 // CHECK:       define internal <8 x float> @fastpow.seq.powf.[[SEQ]].N8(
 // CHECK:       icmp slt <8 x i32> %{{.*}}, zeroinitializer
-// CHECK:       fcmp ugt <8 x float> %{{.*}}, splat (float 1.000000e+00)
+// CHECK:       fcmp ugt <8 x float> %{{.*}}, {{splat \(float 1.000000e\+00\)|<float 1.000000e\+00,}}
 // CHECK:       br i1 %{{.*}}, label %fastpow.fast, label %fastpow.total
 // The total form: infinities and NaN results for the lanes outside.
 // CHECK:       fastpow.total:
@@ -47,7 +47,7 @@ void invariant(float *restrict out, const float *restrict in, int n, float s) {
 // CHECK-NOT:   2143289344
 // CHECK-NOT:   2139095040
 // CHECK:       call <8 x i32> @llvm.umin.v8i32(
-// CHECK:       fmul <8 x float> %{{.*}}, splat (float 0x40344CCCC0000000)
+// CHECK:       fmul <8 x float> %{{.*}}, {{splat \(float 0x40344CCCC0000000\)|<float 0x40344CCCC0000000,}}
 // CHECK:       br label %fastpow.join
 // CHECK:       fastpow.join:
 // CHECK-NEXT:  phi <8 x i32>
@@ -57,7 +57,7 @@ void invariant(float *restrict out, const float *restrict in, int n, float s) {
 // checks leave the loop: the vector body branches on a value from before it.
 // INLINED-LABEL: @invariant(
 // INLINED:       vector.ph:
-// INLINED:       fcmp {{.*}}<8 x float> %{{[^,]+}}, splat (float 6.553600e+04)
+// INLINED:       fcmp {{.*}}<8 x float> %{{[^,]+}}, {{splat \(float 6.553600e\+04\)|<float 6.553600e\+04,}}
 // INLINED:       vector.body:
 // INLINED-NOT:   6.553600e+04
 // INLINED:       br i1 %{{.*}}, label %fastpow.fast{{.*}}, label %fastpow.total
