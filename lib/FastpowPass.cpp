@@ -294,9 +294,15 @@ PreservedAnalyses FastpowPass::run(Function &F, FunctionAnalysisManager &FAM) {
       }
       continue;
     }
+    // (Before any guard splits a block: the loop's latch keeps its ID.)
+    bool Interleave = D.P.OnlyIfVectorized && wantsInterleave(*L, *P.Call, TTI);
+    if (Interleave)
+      requestInterleave(*L);
     std::string Taken;
     if (ORE.enabled()) {
       OptimizationRemark R = transformedRemark(P, D.P, InLoop);
+      if (Interleave)
+        R << "; the loop asks the vectorizer to interleave two vectors";
       if (D.P.OnlyIfVectorized)
         Taken = R.getMsg();
       else

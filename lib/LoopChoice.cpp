@@ -1,18 +1,22 @@
 //===- lib/LoopChoice.cpp - Sequences that pay only vectorized -------------===//
 
 #include "LoopChoice.h"
+#include "Compat.h"
 #include "Marks.h"
 #include "Remarks.h"
 #include "VectorVariants.h"
 
 #include "llvm/ADT/SmallPtrSet.h"
 #include "llvm/ADT/SmallVector.h"
+#include "llvm/Analysis/LoopInfo.h"
 #include "llvm/Analysis/OptimizationRemarkEmitter.h"
+#include "llvm/Analysis/TargetTransformInfo.h"
 #include "llvm/IR/IRBuilder.h"
 #include "llvm/IR/Instructions.h"
 #include "llvm/IR/Module.h"
 #include "llvm/Transforms/Utils/BasicBlockUtils.h"
 #include "llvm/Transforms/Utils/Local.h"
+#include "llvm/Transforms/Utils/LoopUtils.h"
 
 using namespace llvm;
 
@@ -171,6 +175,21 @@ void reportKept(CallInst &Site, Function &W) {
 }
 
 } // namespace
+
+bool wantsInterleave(const Loop &L, const CallInst &Call, const TargetTransformInfo &TTI) {
+  const Function &F = *Call.getFunction();
+  if (!L.isInnermost() || F.hasOptSize() ||
+      !compat::targetTriple(*F.getParent()).isX86() ||
+      TTI.getRegisterBitWidth(TargetTransformInfo::RGK_FixedWidthVector).getFixedValue() < 512)
+    return false;
+  for (const char *Hint : {"llvm.loop.interleave.count", "llvm.loop.vectorize.width",
+                           "llvm.loop.vectorize.enable"})
+    if (findStringMetadataForLoop(&L, Hint))
+      return false;
+  return true;
+}
+
+void requestInterleave(Loop &L) { addStringMetadataToLoop(&L, "llvm.loop.interleave.count", 2); }
 
 CallInst *wrapLoopChoice(IRBuilderBase &B, CallInst &Call, Value *Fast, StringRef Why) {
   Function *W = createChoiceWrapper(Call, Fast->getType(), Why);

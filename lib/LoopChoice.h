@@ -24,11 +24,25 @@ namespace llvm {
 class CallInst;
 class Function;
 class IRBuilderBase;
+class Loop;
 class Module;
+class TargetTransformInfo;
 class Value;
 } // namespace llvm
 
 namespace fastpow {
+
+/// Whether loop \p L, whose call \p Call pays only vectorized, asks the
+/// vectorizer to interleave two vectors: on AVX-512 x86, where two
+/// sequences in flight hide what one leaves idle (Zen 5: a gathered
+/// exponent 1.49x, a clamped base 1.08x; AVX2 gains nothing), and where the
+/// user gave no interleave or vectorize hint and the function is not
+/// optimized for size. (The vectorizer's own model counts the variant as a
+/// call and would not; a loop that does not vectorize is not interleaved.)
+bool wantsInterleave(const llvm::Loop &L, const llvm::CallInst &Call,
+                     const llvm::TargetTransformInfo &TTI);
+/// Sets \p L's interleave count to 2.
+void requestInterleave(llvm::Loop &L);
 
 /// Routes \p Fast, the emitted value that replaces \p Call, through a choice
 /// call inserted at \p B's insertion point, and returns the choice. \p Why

@@ -253,31 +253,6 @@ LaneChecks emitLaneChecks(IRBuilderBase &B, const PowCall &P, const Plan &Pl) {
   return C;
 }
 
-Value *emitTotalOnVectors(IRBuilderBase &B, const PowCall &P, const Plan &Pl, Value *Active) {
-  LaneChecks C = emitLaneChecks(B, P, Pl);
-  if (!C.Lanes)
-    return emitDatapath(B, P, Pl.domainPlan());
-  Value *Outside = B.CreateNot(C.Lanes, "fastpow.outside");
-  if (Active)
-    Outside = B.CreateAnd(Outside, Active, "fastpow.outside.active");
-  Value *Any = B.CreateOrReduce(Outside);
-  Instruction *TotalTerm, *FastTerm;
-  SplitBlockAndInsertIfThenElse(Any, &*B.GetInsertPoint(), &TotalTerm, &FastTerm);
-  TotalTerm->getParent()->setName("fastpow.total");
-  FastTerm->getParent()->setName("fastpow.fast");
-  B.SetInsertPoint(TotalTerm);
-  Value *Total = emitTotal(B, P, Pl);
-  B.SetInsertPoint(FastTerm);
-  Value *Fast = emitDatapath(B, P, Pl.domainPlan());
-  BasicBlock *Join = TotalTerm->getSuccessor(0);
-  Join->setName("fastpow.join");
-  B.SetInsertPoint(Join, Join->getFirstInsertionPt());
-  PHINode *R = B.CreatePHI(Fast->getType(), 2, "fastpow");
-  R->addIncoming(Total, TotalTerm->getParent());
-  R->addIncoming(Fast, FastTerm->getParent());
-  return R;
-}
-
 namespace {
 
 /// True where the fast path's domain holds: each check the facts did not

@@ -41,13 +41,6 @@ struct LaneChecks {
 };
 LaneChecks emitLaneChecks(llvm::IRBuilderBase &B, const PowCall &P, const Plan &Pl);
 
-/// The total form with its fast path (Plan::DomainFastPath) on a vector
-/// call \p P, at \p B: where every lane (of \p Active, if given) passes
-/// the checks, the fmul datapath alone; else the branch-free form. The
-/// block is split there; \p B is left in the join, after the result's phi.
-llvm::Value *emitTotalOnVectors(llvm::IRBuilderBase &B, const PowCall &P, const Plan &Pl,
-                                llvm::Value *Active);
-
 /// The code of one call site, emitted where the call is: every instruction
 /// takes the call's location and folds through InstSimplify, and those left
 /// unused are deleted when the emitter goes. It knows nothing of where the

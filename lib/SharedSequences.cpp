@@ -9,14 +9,18 @@
 #include "llvm/ADT/SmallString.h"
 #include "llvm/ADT/SmallVector.h"
 #include "llvm/ADT/StringExtras.h"
+#include "llvm/Analysis/InstSimplifyFolder.h"
 #include "llvm/IR/IRBuilder.h"
 #include "llvm/IR/Instructions.h"
 #include "llvm/IR/Intrinsics.h"
+#include "llvm/IR/MDBuilder.h"
 #include "llvm/IR/Module.h"
 #include "llvm/Support/Format.h"
 #include "llvm/Support/raw_ostream.h"
 #include "llvm/Support/xxhash.h"
+#include "llvm/Transforms/Utils/BasicBlockUtils.h"
 #include "llvm/Transforms/Utils/Cloning.h"
+#include "llvm/Transforms/Utils/Local.h"
 #include "llvm/Transforms/Utils/ModuleUtils.h"
 
 
@@ -82,6 +86,55 @@ Function *createHelper(const PowCall &P, const Plan &Pl, StringRef Key, StringRe
   return H;
 }
 
+/// The total form on the lanes of \p Outside, into \p Fast, out of line:
+/// <V>.total(x, s, outside, fast), noinline, called once a vector when a
+/// lane lies outside the fmul datapath's domain. Out of line, as a guard's
+/// failing lanes: inline, its constants and temporaries crowd the loop's
+/// registers, and codegen sinks the datapath's tail (and the next
+/// vector's loads) past the branch, which keeps two interleaved vectors
+/// from overlapping (AVX-512, a gathered exponent: 10x against 15x).
+Value *emitTotalLanes(IRBuilderBase &B, Function &V, const Plan &Pl, Value *X, Value *S,
+                      Value *Outside, Value *Fast) {
+  Module &M = *V.getParent();
+  LLVMContext &Ctx = M.getContext();
+  auto *FT = FunctionType::get(Fast->getType(),
+                               {X->getType(), S->getType(), Outside->getType(), Fast->getType()},
+                               false);
+  Function *T = Function::Create(FT, GlobalValue::InternalLinkage, V.getName() + ".total", M);
+  copyCodeGenAttributes(V, *T);
+  T->addFnAttr(Attribute::NoInline);
+  T->setDoesNotThrow();
+  T->setDoesNotAccessMemory();
+  T->setWillReturn();
+  {
+    BasicBlock *Body = BasicBlock::Create(Ctx, "", T);
+    IRBuilder<InstSimplifyFolder> TB(Body, InstSimplifyFolder(M.getDataLayout()));
+    auto *Stand = cast<CallInst>(
+        TB.CreateIntrinsic(Intrinsic::pow, {X->getType()}, {T->getArg(0), T->getArg(1)}));
+    std::optional<PowCall> TP = recognizePow(*Stand);
+    TB.SetInsertPoint(Stand);
+    Value *Total = emitFastPath(TB, *TP, Pl); // The branch-free form.
+    TB.CreateRet(TB.CreateSelect(T->getArg(2), Total, T->getArg(3)));
+    Stand->eraseFromParent();
+    for (Instruction &I : make_early_inc_range(reverse(*Body)))
+      if (isInstructionTriviallyDead(&I))
+        I.eraseFromParent();
+  }
+  Value *Any = B.CreateOrReduce(Outside);
+  Instruction *ThenTerm =
+      SplitBlockAndInsertIfThen(Any, &*B.GetInsertPoint(), false,
+                                MDBuilder(Ctx).createBranchWeights(1, 1u << 20));
+  BasicBlock *Head = ThenTerm->getParent()->getSinglePredecessor();
+  BasicBlock *Done = ThenTerm->getSuccessor(0);
+  B.SetInsertPoint(ThenTerm);
+  Value *Slow = B.CreateCall(T, {X, S, Outside, Fast});
+  B.SetInsertPoint(Done, Done->getFirstInsertionPt());
+  PHINode *R = B.CreatePHI(Fast->getType(), 2, "fastpow");
+  R->addIncoming(Fast, Head);
+  R->addIncoming(Slow, ThenTerm->getParent());
+  return R;
+}
+
 /// Writes the body of the variant \p V of helper \p H: the plan's sequence
 /// on vectors and, for a guard, the original call on the failing lanes
 /// (of a masked variant, those of its active lanes only); for the total
@@ -104,7 +157,17 @@ bool defineVariant(Function &V, Function &H) {
   B.SetInsertPoint(Stand);
   Value *Active = V.arg_size() == 3 ? V.getArg(2) : nullptr;
   if (Pl->How == Strategy::Total && Pl->DomainFastPath) {
-    B.CreateRet(emitTotalOnVectors(B, *P, *Pl, Active));
+    // The fmul datapath for every vector; the total form (the same bits on
+    // the datapath's domain) where a lane lies outside it.
+    Value *R = emitFastPath(B, *P, Pl->domainPlan());
+    LaneChecks C = emitLaneChecks(B, *P, *Pl);
+    if (C.Lanes) {
+      Value *Outside = B.CreateNot(C.Lanes, "fastpow.outside");
+      if (Active)
+        Outside = B.CreateAnd(Outside, Active, "fastpow.outside.active");
+      R = emitTotalLanes(B, V, *Pl, X, S, Outside, R);
+    }
+    B.CreateRet(R);
     Stand->eraseFromParent();
     return true;
   }

@@ -55,11 +55,15 @@ void KERNEL(light)(const struct fp_scene *restrict sc, const struct fp_gbuffer *
         float ndl = fp_dot3(n, li.dir);
         float spec = fp_specular(n, li.dir, ndl, shininess[i]);
         /* The per-pixel loop's "if (N.L <= 0) continue", branch-free:
-         * adding +0 leaves a channel as it was. */
+         * adding +0 leaves a channel as it was. The material is read for
+         * every pixel, so that the loads are not conditional (which would
+         * make them, and the stores to c, masked memory operations in a
+         * vector loop). */
         int lit = ndl > 0.f;
-        c[0][i] += lit ? fp_light_channel(&li, 0, kd0[i], ks0[i], ndl, spec) : 0.f;
-        c[1][i] += lit ? fp_light_channel(&li, 1, kd1[i], ks1[i], ndl, spec) : 0.f;
-        c[2][i] += lit ? fp_light_channel(&li, 2, kd2[i], ks2[i], ndl, spec) : 0.f;
+        float d0 = kd0[i], d1 = kd1[i], d2 = kd2[i], s0 = ks0[i], s1 = ks1[i], s2 = ks2[i];
+        c[0][i] += lit ? fp_light_channel(&li, 0, d0, s0, ndl, spec) : 0.f;
+        c[1][i] += lit ? fp_light_channel(&li, 1, d1, s1, ndl, spec) : 0.f;
+        c[2][i] += lit ? fp_light_channel(&li, 2, d2, s2, ndl, spec) : 0.f;
       }
     }
     for (int i = 0; i < len; ++i)

@@ -39,12 +39,12 @@ FP_FUNC int fp_surface(const struct fp_scene *sc, int x, int y, float *n) {
 
 /* The specular term (R.V)^S of one light (unit vector dir, ndl = N.L) at a
  * unit normal n, the viewer along +z: R = 2 (N.L) N - L, and R.V clamped
- * from below only, as shading code writes it. */
+ * from below only, as shading code writes it. With V = (0, 0, 1), R.V is
+ * R's z component (the other products are zeros, which C's float rules
+ * would otherwise make the code compute). */
 FP_FUNC float fp_specular(const float *n, const float *dir, float ndl, float shininess) {
-  const float view[3] = {0.f, 0.f, 1.f};
-  float r[3] = {2.f * ndl * n[0] - dir[0], 2.f * ndl * n[1] - dir[1],
-                2.f * ndl * n[2] - dir[2]};
-  return FP_POW(__builtin_fmaxf(fp_dot3(r, view), 0.f), shininess);
+  float rv = 2.f * ndl * n[2] - dir[2];
+  return FP_POW(__builtin_fmaxf(rv, 0.f), shininess);
 }
 
 /* Channel k's light: color (kd N.L + ks (R.V)^S). */
