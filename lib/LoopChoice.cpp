@@ -176,6 +176,11 @@ void reportKept(CallInst &Site, Function &W) {
 
 } // namespace
 
+/// The largest loop (IR instructions, the pow call included) whose
+/// vectors are interleaved: the shading rows of tools/bench/rows.c have 10
+/// to 16.
+constexpr unsigned MaxInterleavedLoopSize = 24;
+
 bool wantsInterleave(const Loop &L, const CallInst &Call, const TargetTransformInfo &TTI) {
   const Function &F = *Call.getFunction();
   if (!L.isInnermost() || F.hasOptSize() ||
@@ -186,7 +191,12 @@ bool wantsInterleave(const Loop &L, const CallInst &Call, const TargetTransformI
                            "llvm.loop.vectorize.enable"})
     if (findStringMetadataForLoop(&L, Hint))
       return false;
-  return true;
+  // Only a small body: one with much else (a deferred lighting loop's dozen
+  // streams) loses more to the registers two vectors take (0.85x).
+  unsigned Size = 0;
+  for (const BasicBlock *BB : L.blocks())
+    Size += BB->sizeWithoutDebug();
+  return Size <= MaxInterleavedLoopSize;
 }
 
 void requestInterleave(Loop &L) { addStringMetadataToLoop(&L, "llvm.loop.interleave.count", 2); }

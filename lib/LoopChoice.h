@@ -35,9 +35,10 @@ namespace fastpow {
 /// Whether loop \p L, whose call \p Call pays only vectorized, asks the
 /// vectorizer to interleave two vectors: on AVX-512 x86, where two
 /// sequences in flight hide what one leaves idle (Zen 5: a gathered
-/// exponent 1.49x, a clamped base 1.08x; AVX2 gains nothing), and where the
-/// user gave no interleave or vectorize hint and the function is not
-/// optimized for size. (The vectorizer's own model counts the variant as a
+/// exponent 1.49x, a clamped base 1.08x; AVX2 gains nothing), for a small
+/// loop body (a large one loses to the registers two vectors take), and
+/// where the user gave no interleave or vectorize hint and the function is
+/// not optimized for size. (The vectorizer's own model counts the variant as a
 /// call and would not; a loop that does not vectorize is not interleaved.)
 bool wantsInterleave(const llvm::Loop &L, const llvm::CallInst &Call,
                      const llvm::TargetTransformInfo &TTI);
