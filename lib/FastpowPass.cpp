@@ -295,14 +295,15 @@ PreservedAnalyses FastpowPass::run(Function &F, FunctionAnalysisManager &FAM) {
       continue;
     }
     // (Before any guard splits a block: the loop's latch keeps its ID.)
-    bool Interleave = D.P.OnlyIfVectorized && wantsInterleave(*L, *P.Call, TTI);
+    unsigned Interleave = D.P.OnlyIfVectorized ? interleaveCount(*L, *P.Call, TTI) : 0;
     if (Interleave)
-      requestInterleave(*L);
+      requestInterleave(*L, Interleave);
     std::string Taken;
     if (ORE.enabled()) {
       OptimizationRemark R = transformedRemark(P, D.P, InLoop);
       if (Interleave)
-        R << "; the loop asks the vectorizer to interleave two vectors";
+        R << "; the loop asks the vectorizer to interleave " << ore::NV("Interleave", Interleave)
+          << " vectors";
       if (D.P.OnlyIfVectorized)
         Taken = R.getMsg();
       else

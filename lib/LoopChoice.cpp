@@ -181,25 +181,28 @@ void reportKept(CallInst &Site, Function &W) {
 /// to 16.
 constexpr unsigned MaxInterleavedLoopSize = 24;
 
-bool wantsInterleave(const Loop &L, const CallInst &Call, const TargetTransformInfo &TTI) {
+unsigned interleaveCount(const Loop &L, const CallInst &Call, const TargetTransformInfo &TTI) {
   const Function &F = *Call.getFunction();
-  if (!L.isInnermost() || F.hasOptSize() ||
-      !compat::targetTriple(*F.getParent()).isX86() ||
-      TTI.getRegisterBitWidth(TargetTransformInfo::RGK_FixedWidthVector).getFixedValue() < 512)
-    return false;
+  if (!L.isInnermost() || F.hasOptSize() || !compat::targetTriple(*F.getParent()).isX86())
+    return 0;
+  unsigned Bits =
+      TTI.getRegisterBitWidth(TargetTransformInfo::RGK_FixedWidthVector).getFixedValue();
+  unsigned Count = Bits >= 512 ? 4 : Bits >= 256 ? 2 : 0;
   for (const char *Hint : {"llvm.loop.interleave.count", "llvm.loop.vectorize.width",
                            "llvm.loop.vectorize.enable"})
     if (findStringMetadataForLoop(&L, Hint))
-      return false;
+      return 0;
   // Only a small body: one with much else (a deferred lighting loop's dozen
-  // streams) loses more to the registers two vectors take (0.85x).
+  // streams) loses more to the registers the vectors take (0.85x at two).
   unsigned Size = 0;
   for (const BasicBlock *BB : L.blocks())
     Size += BB->sizeWithoutDebug();
-  return Size <= MaxInterleavedLoopSize;
+  return Size <= MaxInterleavedLoopSize ? Count : 0;
 }
 
-void requestInterleave(Loop &L) { addStringMetadataToLoop(&L, "llvm.loop.interleave.count", 2); }
+void requestInterleave(Loop &L, unsigned Count) {
+  addStringMetadataToLoop(&L, "llvm.loop.interleave.count", Count);
+}
 
 CallInst *wrapLoopChoice(IRBuilderBase &B, CallInst &Call, Value *Fast, StringRef Why) {
   Function *W = createChoiceWrapper(Call, Fast->getType(), Why);

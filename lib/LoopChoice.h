@@ -32,18 +32,20 @@ class Value;
 
 namespace fastpow {
 
-/// Whether loop \p L, whose call \p Call pays only vectorized, asks the
-/// vectorizer to interleave two vectors: on AVX-512 x86, where two
-/// sequences in flight hide what one leaves idle (Zen 5: a gathered
-/// exponent 1.49x, a clamped base 1.08x; AVX2 gains nothing), for a small
-/// loop body (a large one loses to the registers two vectors take), and
-/// where the user gave no interleave or vectorize hint and the function is
-/// not optimized for size. (The vectorizer's own model counts the variant as a
-/// call and would not; a loop that does not vectorize is not interleaved.)
-bool wantsInterleave(const llvm::Loop &L, const llvm::CallInst &Call,
-                     const llvm::TargetTransformInfo &TTI);
-/// Sets \p L's interleave count to 2.
-void requestInterleave(llvm::Loop &L);
+/// How many vectors loop \p L, whose call \p Call pays only vectorized,
+/// asks the vectorizer to interleave (0: the vectorizer decides). On x86,
+/// several sequences in flight fill what one leaves idle (Zen 5, against
+/// one: AVX-512 4 vectors, a clamped base 1.14x and a gathered exponent
+/// 1.63x, where 2 gave 1.08x and 1.49x; AVX2 2 vectors, 1.01x to 1.04x, a
+/// gathered exponent 0.99x, and 4 lose), for a small loop body (a large
+/// one loses to the registers the vectors take), where the user gave no
+/// interleave or vectorize hint and the function is not optimized for
+/// size. (The vectorizer's own model counts the variant as a call and
+/// interleaves none; a loop that does not vectorize is not interleaved.)
+unsigned interleaveCount(const llvm::Loop &L, const llvm::CallInst &Call,
+                         const llvm::TargetTransformInfo &TTI);
+/// Sets \p L's interleave count to \p Count.
+void requestInterleave(llvm::Loop &L, unsigned Count);
 
 /// Routes \p Fast, the emitted value that replaces \p Call, through a choice
 /// call inserted at \p B's insertion point, and returns the choice. \p Why
