@@ -256,8 +256,11 @@ bool defineSharedVariants(Module &M, SmallVectorImpl<Function *> &Defined) {
     H->removeFnAttr(PlanAttr);
     H->removeFnAttr(MappingAttr);
   }
+  // (The total form's out-of-line lanes call nothing: they stay
+  // memory(none), so that a loop they are called from keeps its LICM.)
   for (Function &F : M)
-    if (F.getName().starts_with("fastpow.seq.") && !F.isDeclaration())
+    if (F.getName().starts_with("fastpow.seq.") && !F.getName().ends_with(".total") &&
+        !F.isDeclaration())
       F.setMemoryEffects(MemoryEffects::unknown());
   return Changed;
 }
