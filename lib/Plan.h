@@ -117,6 +117,17 @@ struct Plan {
   bool guarded() const {
     return How != Strategy::Total && (GuardLow || GuardHigh || GuardNaN || GuardExponent);
   }
+  /// Takes \p Guarded's checks and facts as the total form's fast path.
+  void takeDomainOf(const Plan &Guarded) {
+    DomainFastPath = true;
+    GuardLow = Guarded.GuardLow;
+    GuardHigh = Guarded.GuardHigh;
+    GuardNaN = Guarded.GuardNaN;
+    GuardExponent = Guarded.GuardExponent;
+    GuardExponentAtLeastOne = Guarded.GuardExponentAtLeastOne;
+    GuardExponentAboveZero = Guarded.GuardExponentAboveZero;
+    DomainFacts = Guarded.Facts;
+  }
   /// The total form's fast path as a plan of its own: the fmul datapath
   /// behind the same checks.
   Plan domainPlan() const {

@@ -245,15 +245,8 @@ Decision planWithRung(const PowCall &P, Plan Pl, FPRange Base,
     Guarded.Policy = MissingFactPolicy::Guard;
     Decision D = planWithRung(P, Pl, Base, S, KeepBelowOneExact, Sc, RungId::Fmul, Guarded,
                               [](const Plan &G) { return Decision::take(G); });
-    if (!D.MissedName) {
-      T.DomainFastPath = true;
-      T.GuardLow = D.P.GuardLow;
-      T.GuardHigh = D.P.GuardHigh;
-      T.GuardNaN = D.P.GuardNaN;
-      T.GuardExponent = D.P.GuardExponent;
-      T.GuardExponentAboveZero = D.P.GuardExponentAboveZero;
-      T.DomainFacts = D.P.Facts;
-    }
+    if (!D.MissedName)
+      T.takeDomainOf(D.P);
     return costedPlan(T);
   };
 

@@ -13,12 +13,10 @@
 #include "llvm/IR/IRBuilder.h"
 #include "llvm/IR/Instructions.h"
 #include "llvm/IR/Intrinsics.h"
-#include "llvm/IR/MDBuilder.h"
 #include "llvm/IR/Module.h"
 #include "llvm/Support/Format.h"
 #include "llvm/Support/raw_ostream.h"
 #include "llvm/Support/xxhash.h"
-#include "llvm/Transforms/Utils/BasicBlockUtils.h"
 #include "llvm/Transforms/Utils/Cloning.h"
 #include "llvm/Transforms/Utils/Local.h"
 #include "llvm/Transforms/Utils/ModuleUtils.h"
@@ -86,6 +84,22 @@ Function *createHelper(const PowCall &P, const Plan &Pl, StringRef Key, StringRe
   return H;
 }
 
+/// \p Emit's value for a vector pow of \p X and \p S at the end of \p B's
+/// block: an intrinsic call stands for the site while the lowering reads
+/// its operands, and goes again; \p B is left at the end of the block the
+/// emitted code ends in.
+Value *emitOnOperands(IRBuilderBase &B, Value *X, Value *S,
+                      function_ref<Value *(const PowCall &)> Emit) {
+  auto *Stand = cast<CallInst>(B.CreateIntrinsic(Intrinsic::pow, {X->getType()}, {X, S}));
+  std::optional<PowCall> P = recognizePow(*Stand);
+  B.SetInsertPoint(Stand);
+  Value *R = Emit(*P);
+  BasicBlock *End = Stand->getParent(); // Split blocks move it to the last.
+  Stand->eraseFromParent();
+  B.SetInsertPoint(End);
+  return R;
+}
+
 /// The total form on the lanes of \p Outside, into \p Fast, out of line:
 /// <V>.total(x, s, outside, fast), noinline, called once a vector when a
 /// lane lies outside the fmul datapath's domain. Out of line, as a guard's
@@ -96,7 +110,6 @@ Function *createHelper(const PowCall &P, const Plan &Pl, StringRef Key, StringRe
 Value *emitTotalLanes(IRBuilderBase &B, Function &V, const Plan &Pl, Value *X, Value *S,
                       Value *Outside, Value *Fast) {
   Module &M = *V.getParent();
-  LLVMContext &Ctx = M.getContext();
   auto *FT = FunctionType::get(Fast->getType(),
                                {X->getType(), S->getType(), Outside->getType(), Fast->getType()},
                                false);
@@ -106,81 +119,51 @@ Value *emitTotalLanes(IRBuilderBase &B, Function &V, const Plan &Pl, Value *X, V
   T->setDoesNotThrow();
   T->setDoesNotAccessMemory();
   T->setWillReturn();
-  {
-    BasicBlock *Body = BasicBlock::Create(Ctx, "", T);
-    IRBuilder<InstSimplifyFolder> TB(Body, InstSimplifyFolder(M.getDataLayout()));
-    auto *Stand = cast<CallInst>(
-        TB.CreateIntrinsic(Intrinsic::pow, {X->getType()}, {T->getArg(0), T->getArg(1)}));
-    std::optional<PowCall> TP = recognizePow(*Stand);
-    TB.SetInsertPoint(Stand);
-    Value *Total = emitFastPath(TB, *TP, Pl); // The branch-free form.
-    TB.CreateRet(TB.CreateSelect(T->getArg(2), Total, T->getArg(3)));
-    Stand->eraseFromParent();
-    for (Instruction &I : make_early_inc_range(reverse(*Body)))
-      if (isInstructionTriviallyDead(&I))
-        I.eraseFromParent();
-  }
-  Value *Any = B.CreateOrReduce(Outside);
-  Instruction *ThenTerm =
-      SplitBlockAndInsertIfThen(Any, &*B.GetInsertPoint(), false,
-                                MDBuilder(Ctx).createBranchWeights(1, 1u << 20));
-  BasicBlock *Head = ThenTerm->getParent()->getSinglePredecessor();
-  BasicBlock *Done = ThenTerm->getSuccessor(0);
-  B.SetInsertPoint(ThenTerm);
-  Value *Slow = B.CreateCall(T, {X, S, Outside, Fast});
-  B.SetInsertPoint(Done, Done->getFirstInsertionPt());
-  PHINode *R = B.CreatePHI(Fast->getType(), 2, "fastpow");
-  R->addIncoming(Fast, Head);
-  R->addIncoming(Slow, ThenTerm->getParent());
-  return R;
+  BasicBlock *Body = BasicBlock::Create(M.getContext(), "", T);
+  IRBuilder<InstSimplifyFolder> TB(Body, InstSimplifyFolder(M.getDataLayout()));
+  Value *Total = emitOnOperands(TB, T->getArg(0), T->getArg(1), [&](const PowCall &TP) {
+    return emitFastPath(TB, TP, Pl); // The branch-free form.
+  });
+  TB.CreateRet(TB.CreateSelect(T->getArg(2), Total, T->getArg(3)));
+  for (Instruction &I : make_early_inc_range(reverse(*Body)))
+    if (isInstructionTriviallyDead(&I))
+      I.eraseFromParent();
+  return emitRarely(B, Outside, Fast, [&](IRBuilderBase &CB) -> Value * {
+    return CB.CreateCall(T, {X, S, Outside, Fast});
+  });
 }
 
 /// Writes the body of the variant \p V of helper \p H: the plan's sequence
-/// on vectors and, for a guard, the original call on the failing lanes
-/// (of a masked variant, those of its active lanes only); for the total
-/// form with its fast path, the choice of form for the whole vector.
+/// on vectors (for the total form with its fast path, the fmul datapath)
+/// and, for the lanes that fail the checks (of a masked variant, its
+/// active lanes only), the original call, or the total form, which has the
+/// datapath's bits on the checks' domain.
 bool defineVariant(Function &V, Function &H) {
   std::optional<Plan> Pl = decodePlan(H.getFnAttribute(PlanAttr).getValueAsString());
   CallInst *Cold = coldCallOf(H);
   if (!Pl || (Pl->guarded() && !Cold))
     return false;
+  bool TotalLanes = Pl->How == Strategy::Total && Pl->DomainFastPath;
   Module &M = *V.getParent();
   V.setLinkage(GlobalValue::InternalLinkage);
   V.addFnAttr(Attribute::NoInline);
-  BasicBlock *Entry = BasicBlock::Create(M.getContext(), "", &V);
-  IRBuilder<> B(Entry);
-  // A vector pow on the variant's arguments stands for the call while the
-  // lowering reads its operands.
+  IRBuilder<> B(BasicBlock::Create(M.getContext(), "", &V));
   Value *X = V.getArg(0), *S = V.getArg(1);
-  auto *Stand = cast<CallInst>(B.CreateIntrinsic(Intrinsic::pow, {X->getType()}, {X, S}));
-  std::optional<PowCall> P = recognizePow(*Stand);
-  B.SetInsertPoint(Stand);
   Value *Active = V.arg_size() == 3 ? V.getArg(2) : nullptr;
-  if (Pl->How == Strategy::Total && Pl->DomainFastPath) {
-    // The fmul datapath for every vector; the total form (the same bits on
-    // the datapath's domain) where a lane lies outside it.
-    Value *R = emitFastPath(B, *P, Pl->domainPlan());
-    LaneChecks C = emitLaneChecks(B, *P, *Pl);
-    if (C.Lanes) {
-      Value *Outside = B.CreateNot(C.Lanes, "fastpow.outside");
-      if (Active)
-        Outside = B.CreateAnd(Outside, Active, "fastpow.outside.active");
-      R = emitTotalLanes(B, V, *Pl, X, S, Outside, R);
-    }
-    B.CreateRet(R);
-    Stand->eraseFromParent();
-    return true;
-  }
-  Value *R = emitFastPath(B, *P, *Pl);
-  if (Pl->guarded()) {
-    LaneChecks C = emitLaneChecks(B, *P, *Pl);
+  Value *R = emitOnOperands(B, X, S, [&](const PowCall &P) -> Value * {
+    Value *Fast = emitFastPath(B, P, TotalLanes ? Pl->domainPlan() : *Pl);
+    if (!Pl->guarded() && !TotalLanes)
+      return Fast;
+    LaneChecks C = emitLaneChecks(B, P, *Pl);
+    if (!C.Lanes)
+      return Fast;
     Value *Fail = B.CreateNot(C.Lanes, "fastpow.fail");
     if (Active)
       Fail = B.CreateAnd(Fail, Active, "fastpow.fail.active");
-    R = emitFailingLanes(B, V, *Cold, X, S, Fail, R);
-  }
+    return TotalLanes ? emitTotalLanes(B, V, *Pl, X, S, Fail, Fast)
+                      : emitFailingLanes(B, V, *Cold, X, S, Fail, Fast);
+  });
   B.CreateRet(R);
-  Stand->eraseFromParent();
   return true;
 }
 

@@ -219,8 +219,26 @@ Function *createScalableFailingLanes(Function &V, CallInst &Cold, Type *MaskTy) 
 
 } // namespace
 
+Value *emitRarely(IRBuilderBase &B, Value *Mask, Value *Fast,
+                  function_ref<Value *(IRBuilderBase &)> Slow) {
+  Value *Any = B.CreateOrReduce(Mask);
+  Instruction *ThenTerm =
+      SplitBlockAndInsertIfThen(Any, &*B.GetInsertPoint(), false,
+                                MDBuilder(B.getContext()).createBranchWeights(1, 1u << 20));
+  BasicBlock *Head = ThenTerm->getParent()->getSinglePredecessor();
+  BasicBlock *Done = ThenTerm->getSuccessor(0);
+  B.SetInsertPoint(ThenTerm);
+  Value *SlowValue = Slow(B);
+  B.SetInsertPoint(Done, Done->getFirstInsertionPt());
+  PHINode *Result = B.CreatePHI(Fast->getType(), 2, "fastpow");
+  Result->addIncoming(Fast, Head);
+  Result->addIncoming(SlowValue, ThenTerm->getParent());
+  return Result;
+}
+
 /// \p Fast, with the lanes of \p Fail through the library: a rarely taken
-/// branch to the variant's failing-lanes function.
+/// call of the variant's failing-lanes function (a fixed mask passed as an
+/// integer's bits).
 Value *emitFailingLanes(IRBuilderBase &B, Function &V, CallInst &Cold, Value *X, Value *S,
                         Value *Fail, Value *Fast) {
   LLVMContext &Ctx = B.getContext();
@@ -229,21 +247,12 @@ Value *emitFailingLanes(IRBuilderBase &B, Function &V, CallInst &Cold, Value *X,
   IntegerType *MaskTy = IntegerType::get(Ctx, std::max(VF, 8u));
   Function *Lanes = FixedFail ? createFailingLanes(V, Cold, MaskTy)
                               : createScalableFailingLanes(V, Cold, Fail->getType());
-  Value *Any = B.CreateOrReduce(Fail);
-  Instruction *ThenTerm =
-      SplitBlockAndInsertIfThen(Any, &*B.GetInsertPoint(), false,
-                                MDBuilder(Ctx).createBranchWeights(1, 1u << 20));
-  BasicBlock *Head = ThenTerm->getParent()->getSinglePredecessor();
-  BasicBlock *Done = ThenTerm->getSuccessor(0);
-  B.SetInsertPoint(ThenTerm);
-  Value *Bits =
-      FixedFail ? B.CreateZExt(B.CreateBitCast(Fail, IntegerType::get(Ctx, VF)), MaskTy) : Fail;
-  Value *Slow = B.CreateCall(Lanes, {X, S, Bits, Fast});
-  B.SetInsertPoint(Done, Done->getFirstInsertionPt());
-  PHINode *Result = B.CreatePHI(Fast->getType(), 2, "fastpow");
-  Result->addIncoming(Fast, Head);
-  Result->addIncoming(Slow, ThenTerm->getParent());
-  return Result;
+  return emitRarely(B, Fail, Fast, [&](IRBuilderBase &CB) -> Value * {
+    Value *Bits = FixedFail ? CB.CreateZExt(CB.CreateBitCast(Fail, IntegerType::get(Ctx, VF)),
+                                            MaskTy)
+                            : Fail;
+    return CB.CreateCall(Lanes, {X, S, Bits, Fast});
+  });
 }
 
 SmallVector<CallInst *, 8> callsTo(Function &F) {

@@ -69,6 +69,13 @@ LaneLoop emitLaneLoop(llvm::BasicBlock *Head, llvm::BasicBlock *Lanes, llvm::Bas
                       llvm::Value *Mask, llvm::Value *Into,
                       llvm::function_ref<llvm::Value *(llvm::IRBuilderBase &, llvm::Value *)> LaneCall);
 
+/// \p Fast, or where any lane of \p Mask is set, what \p Slow builds (an
+/// out-of-line call) in a block of its own behind a branch weighted as a
+/// guard's cold path (1 : 2^20); the phi of the two. \p B is left after
+/// the phi.
+llvm::Value *emitRarely(llvm::IRBuilderBase &B, llvm::Value *Mask, llvm::Value *Fast,
+                        llvm::function_ref<llvm::Value *(llvm::IRBuilderBase &)> Slow);
+
 /// \p Fast, with the lanes of \p Fail (a mask, fixed or scalable) through
 /// \p Cold (a scalar call of x and s, taken as a template) on those lanes of
 /// \p X and \p S: a rarely taken branch to a cold, noinline function
