@@ -5,6 +5,15 @@
 # a warning.
 
 set(FASTPOW_HW_DIR ${CMAKE_CURRENT_SOURCE_DIR})
+# Each design's sources (the pieces are shared: hw/README.md).
+set(rtl ${FASTPOW_HW_DIR}/rtl)
+set(FASTPOW_HW_UNIT ${rtl}/fastpow_unit.v ${rtl}/fp_unpack.v ${rtl}/fastpow_log.v
+    ${rtl}/fastpow_exp2.v ${rtl}/mul_csa.v)
+set(FASTPOW_HW_fmul32 ${rtl}/fmul32.v ${rtl}/fp_unpack.v ${rtl}/fmul_prepare.v
+    ${rtl}/fmul_align.v ${rtl}/fmul_pack.v ${rtl}/mul_csa.v)
+set(FASTPOW_HW_fastpow_fmul ${rtl}/fastpow_fmul.v ${rtl}/fp_unpack.v ${rtl}/fmul_prepare.v
+    ${rtl}/fmul_align.v ${rtl}/fmul_pack.v ${rtl}/fastpow_log.v ${rtl}/fastpow_exp2.v
+    ${rtl}/mul_csa.v)
 
 # --- Synthesis (Yosys, generic gates) ---------------------------------------
 find_program(FASTPOW_YOSYS yosys)
@@ -35,8 +44,13 @@ if(FASTPOW_VERILATOR)
   foreach(wide 0 1)
     add_test(NAME hw-lint-wide${wide}
              COMMAND ${FASTPOW_VERILATOR} --lint-only -Wall -GWIDE=${wide} --top-module fastpow_unit
-                     ${FASTPOW_HW_DIR}/rtl/fastpow_unit.v ${FASTPOW_HW_DIR}/rtl/mul_csa.v)
+                     ${FASTPOW_HW_UNIT})
     set_tests_properties(hw-lint-wide${wide} PROPERTIES LABELS hw)
+  endforeach()
+  foreach(top fmul32 fastpow_fmul)
+    add_test(NAME hw-lint-${top}
+             COMMAND ${FASTPOW_VERILATOR} --lint-only -Wall --top-module ${top} ${FASTPOW_HW_${top}})
+    set_tests_properties(hw-lint-${top} PROPERTIES LABELS hw)
   endforeach()
   add_test(NAME hw-lint-mul24
            COMMAND ${FASTPOW_VERILATOR} --lint-only -Wall --top-module mul24
@@ -45,7 +59,7 @@ if(FASTPOW_VERILATOR)
 endif()
 
 add_executable(fastpow-rtl-tb tb/tb_fastpow.cpp)
-set(FASTPOW_HW_RTL ${FASTPOW_HW_DIR}/rtl/fastpow_unit.v ${FASTPOW_HW_DIR}/rtl/mul_csa.v)
+set(FASTPOW_HW_RTL ${FASTPOW_HW_UNIT})
 # Two models of the same RTL: WIDE=1 (8.16 and 16.16) and WIDE=0 (the paper's).
 verilate(fastpow-rtl-tb PREFIX Vfastpow_unit_w TOP_MODULE fastpow_unit
          SOURCES ${FASTPOW_HW_RTL}
@@ -66,3 +80,21 @@ set_tests_properties(hw-rtl PROPERTIES TIMEOUT 600 LABELS hw)
 # segments), on the paper's unit.
 add_test(NAME hw-rtl-every-float COMMAND fastpow-rtl-tb --full-index=4 --model=paper)
 set_tests_properties(hw-rtl-every-float PROPERTIES TIMEOUT 900 LABELS hw)
+
+# The merged multiplier and Fastpow unit beside the plain multiplier, in one
+# testbench (hw/tb/tb_fmul.cpp): 2e7 interleaved inputs in the test command,
+# --full for 1e9 multiply pairs and every float in [0, 1] per exponent.
+add_executable(fastpow-fmul-tb tb/tb_fmul.cpp)
+verilate(fastpow-fmul-tb PREFIX Vfastpow_fmul TOP_MODULE fastpow_fmul
+         SOURCES ${FASTPOW_HW_fastpow_fmul}
+         VERILATOR_ARGS -O3 -Wall -Wno-fatal OPT_FAST -O2 OPT_SLOW -O1 OPT_GLOBAL -O2)
+verilate(fastpow-fmul-tb PREFIX Vfmul32 TOP_MODULE fmul32
+         SOURCES ${FASTPOW_HW_fmul32}
+         VERILATOR_ARGS -O3 -Wall -Wno-fatal OPT_FAST -O2 OPT_SLOW -O1 OPT_GLOBAL -O2)
+target_link_libraries(fastpow-fmul-tb PRIVATE fastpow_runtime)
+target_compile_features(fastpow-fmul-tb PRIVATE cxx_std_17)
+# -O2 whatever the build type; never -ffast-math: the reference is the
+# host's IEEE multiply, subnormals included.
+target_compile_options(fastpow-fmul-tb PRIVATE -O2 -fno-fast-math)
+add_test(NAME hw-fmul COMMAND fastpow-fmul-tb)
+set_tests_properties(hw-fmul PROPERTIES TIMEOUT 600 LABELS hw)

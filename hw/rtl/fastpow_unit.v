@@ -22,24 +22,19 @@
 // clears the valid bits only; the data registers are not reset).
 //
 // Stages (Datapath.h functions in brackets):
-//  1 [negLogOfFloat] Mag = x & 7FFFFFFF; subnormals renormalized by a
-//    leading-zero count and a shift (intToFloatBits, ExtraLog = 149 << 23);
-//    the segment offset chosen by frac[22:21] (threeSegments, the paper's
-//    select form, equal to the max-of-lines form for every frac); NegLog =
-//    ExtraLog - Normal + Offset (three operands: CSA + 32-bit adder, Fig. 6).
-//    Also the saturation conditions of [saturate] (x == 1.0, Mag == 0,
-//    s == 0), carried down the pipe as two bits.
+//  1 [negLogOfFloat] fp_unpack (subnormals renormalized by a leading-zero
+//    count and a shift) and fastpow_log: the segment offset chosen by
+//    frac[22:21] (threeSegments), NegLog = Offset - {exp, frac} (equal to
+//    Datapath.h's ExtraLog - Normal + Offset), and the saturation
+//    conditions of [saturate] (x == 1.0, Mag == 0, s == 0) as two bits.
 //  2 [powOfNegLog, mulWide] LogIn = NegLog >> 7 (8.16) or NegLog (16.16)
 //    times S: partial products reduced to sum + carry (mul_csa).
 //  3 [powOfNegLog] final carry-propagate adder of the product; the underflow
 //    compare (Product >= 126 << (23 + ProductShift)), n = integer part of
 //    Scaled (7 bits suffice when there is no underflow) and y (23 bits).
-//  4 [twoToMinus, saturate] eta = 7FFFFF - y = ~y, mantissa = the three
-//    2^eta segments on 23 bits (23-bit CSA, Fig. 7; its value lies in
-//    [0, 7FFFFE] for every eta, so no carry reaches the exponent), biased
-//    exponent 126 - n (8-bit subtracter), underflow -> 0, then the
-//    saturation mux (x == 1 -> 1.0, x == +-0 -> 0, s == 0 -> 1.0, in
-//    increasing precedence).
+//  4 [twoToMinus, saturate] fastpow_exp2: the three 2^eta segments into
+//    the mantissa field, 126 - n into the exponent field, underflow -> 0,
+//    then the saturation mux.
 module fastpow_unit #(
     parameter WIDE = 1
 ) (
@@ -61,33 +56,15 @@ module fastpow_unit #(
   // Stage 1: -log2 |x| in 8.23 (negLogOfFloat) and the saturation flags.
   // ------------------------------------------------------------------
   wire        mode_wide = (WIDE != 0) & in_wide;
-  wire [30:0] mag = in_base[30:0];
-  wire        mag_zero = (mag == 31'd0);
-  wire        is_sub = (mag[30:23] == 8'd0);  // Mag < 2^-126 (0 included)
-
-  // Leading zeros of the 23-bit subnormal mantissa (23 when it is 0).
-  reg  [ 4:0] lz;
-  integer     k;
-  always @* begin
-    lz = 5'd23;
-    for (k = 0; k < 23; k = k + 1) if (mag[k]) lz = 5'd22 - k[4:0];
-  end
-  // float(m) for the subnormal integer m = mag[22:0] (exact): exponent
-  // 127 + msb = 149 - lz, fraction = m shifted up to drop the leading one.
-  wire [ 5:0] sub_shift = {1'b0, lz} + 6'd1;
-  wire [22:0] sub_frac = mag[22:0] << sub_shift;  // bits above 22 drop
-  wire [ 7:0] sub_exp = 8'd149 - {3'd0, lz};
-  wire [31:0] sub_float = mag_zero ? 32'd0 : {1'b0, sub_exp, sub_frac};
-  wire [31:0] normal = is_sub ? sub_float : {1'b0, mag};
-  wire [31:0] extra_log = is_sub ? (32'd149 << 23) : 32'd0;
-  wire [22:0] frac = normal[22:0];
-  wire [31:0] quarter = {11'd0, frac[22:2]};
-  localparam [31:0] LOGK0 = 32'd127 << 23;
-  localparam [31:0] LOGK1 = (32'd127 << 23) - (32'd1 << 19);
-  localparam [31:0] LOGK2 = (32'd127 << 23) - (32'd1 << 21);
-  wire [31:0] log_offset = (frac[22:21] == 2'd0) ? (LOGK0 - quarter) :
-                           (frac[22:21] == 2'd3) ? (LOGK2 + quarter) : LOGK1;
-  wire [31:0] neglog = extra_log - normal + log_offset;
+  wire x_zero, x_inf, x_nan;
+  wire [9:0] x_exp;
+  wire [22:0] x_frac;
+  fp_unpack u_x (.x(in_base), .zero(x_zero), .inf(x_inf), .nan(x_nan), .exp(x_exp), .frac(x_frac));
+  wire s_zero = mode_wide ? (in_exp == 32'd0) : (in_exp[23:0] == 24'd0);
+  wire [31:0] neglog;
+  wire force_res, force_one;
+  fastpow_log u_log (.x(in_base), .x_zero(x_zero), .exp(x_exp), .frac(x_frac), .s_zero(s_zero),
+                     .neglog(neglog), .force_res(force_res), .force_one(force_one));
 
   // Multiplier operands.
   wire [WA-1:0] mul_a;
@@ -101,12 +78,6 @@ module fastpow_unit #(
       assign mul_b = in_exp[23:0];
     end
   endgenerate
-
-  wire s_zero = mode_wide ? (in_exp == 32'd0) : (in_exp[23:0] == 24'd0);
-  wire x_one = (in_base == 32'h3F80_0000);
-  // Forced result: s == 0 -> 1.0, else x == +-0 -> 0, else x == 1 -> 1.0.
-  wire force_res = s_zero | mag_zero | x_one;
-  wire force_one = s_zero | (~mag_zero & x_one);
 
   reg [WA-1:0] s1_a;
   reg [WB-1:0] s1_b;
@@ -140,13 +111,9 @@ module fastpow_unit #(
   // ------------------------------------------------------------------
   // Stage 4: 2^eta segments, exponent field, underflow, saturation.
   // ------------------------------------------------------------------
-  wire [22:0] eta = ~s3_y;  // 7FFFFF - y
-  wire [22:0] eq = {2'd0, eta[22:2]};
-  wire [22:0] mant = (eta[22:21] == 2'd0) ? (eta - eq) :
-                     (eta[22:21] == 2'd3) ? (eta + eq - 23'h200000) : (eta - 23'h080000);
-  wire [7:0] exp_field = 8'd126 - {1'b0, s3_n};
-  wire [31:0] pow_bits = s3_uf ? 32'd0 : {1'b0, exp_field, mant};
-  wire [31:0] result = s3_force ? (s3_one ? 32'h3F80_0000 : 32'd0) : pow_bits;
+  wire [31:0] result;
+  fastpow_exp2 u_exp2 (.underflow(s3_uf), .n(s3_n), .y(s3_y), .force_res(s3_force),
+                       .force_one(s3_one), .result(result));
 
   always @(posedge clk) begin
     // Data registers: loaded every cycle (no enable, no reset).
@@ -182,6 +149,6 @@ module fastpow_unit #(
 
   // Bits that do not influence the result (named *unused* for the linter):
   // the exponent's top byte in 8.16-only units, the product's low bits,
-  // the fraction's two LSBs (q = frac >> 2), the log's 7 LSBs (8.16 only).
-  wire unused_ok = &{1'b0, in_wide, in_exp[31:24], product[PS-1:0], frac[1:0], neglog[6:0]};
+  // the log's 7 LSBs (8.16 only), the classes only the multiplier needs.
+  wire unused_ok = &{1'b0, in_wide, in_exp[31:24], product[PS-1:0], neglog[6:0], x_inf, x_nan};
 endmodule

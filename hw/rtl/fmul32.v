@@ -1,0 +1,102 @@
+// fmul32.v - a pipelined IEEE binary32 multiplier: the reference for the
+// merged unit (fastpow_fmul.v), with the same ports less in_op, the same
+// pieces, the same semantics in multiply mode and the same timing.
+//   out_result = a * b, rounded to nearest even; subnormal inputs and
+//   outputs exact; infinities and zeros as IEEE; a NaN result is the
+//   canonical quiet NaN 0x7FC00000 (as RISC-V F).
+// Timing: one input per cycle; out_valid is in_valid delayed by 4 cycles
+// (an input sampled on edge E is on out_result from edge E+3 to E+4).
+// rst_n (synchronous, active low) clears the valid bits only.
+// Stages:
+//  1 fp_unpack of both operands (subnormals renormalized by a leading-zero
+//    count and a shift), fmul_prepare (sign, exponent sum, class)
+//  2 24x24 partial products -> carry-save sum + carry (mul_csa)
+//  3 final 48-bit adder, fmul_align (normalize by one bit, or shift a
+//    subnormal result right; guard and sticky)
+//  4 fmul_pack (round to nearest even, special results)
+module fmul32 (
+    input  wire        clk,
+    input  wire        rst_n,
+    input  wire        in_valid,
+    input  wire [31:0] in_a,
+    input  wire [31:0] in_b,
+    output reg         out_valid,
+    output reg  [31:0] out_result
+);
+  // Stage 1.
+  wire a_zero, a_inf, a_nan, b_zero, b_inf, b_nan;
+  wire [9:0] a_exp, b_exp, es;
+  wire [22:0] a_frac, b_frac;
+  wire sign;
+  wire [1:0] special;
+  fp_unpack u_a (.x(in_a), .zero(a_zero), .inf(a_inf), .nan(a_nan), .exp(a_exp), .frac(a_frac));
+  fp_unpack u_b (.x(in_b), .zero(b_zero), .inf(b_inf), .nan(b_nan), .exp(b_exp), .frac(b_frac));
+  fmul_prepare u_prep (
+      .sign_a(in_a[31]), .zero_a(a_zero), .inf_a(a_inf), .nan_a(a_nan), .exp_a(a_exp),
+      .sign_b(in_b[31]), .zero_b(b_zero), .inf_b(b_inf), .nan_b(b_nan), .exp_b(b_exp),
+      .sign(sign), .es(es), .special(special));
+  reg [23:0] s1_a, s1_b;
+  reg [9:0] s1_es;
+  reg s1_sign, s1_valid;
+  reg [1:0] s1_special;
+
+  // Stage 2.
+  wire [47:0] csa_sum, csa_carry;
+  mul_csa #(.WA(24), .WB(24)) u_csa (.a(s1_a), .b(s1_b), .sum(csa_sum), .carry(csa_carry));
+  reg [47:0] s2_sum, s2_carry;
+  reg [9:0] s2_es;
+  reg s2_sign, s2_valid;
+  reg [1:0] s2_special;
+
+  // Stage 3.
+  wire [47:0] product = s2_sum + s2_carry;
+  wire [7:0] exp_field;
+  wire [22:0] mant;
+  wire guard, sticky, overflow;
+  fmul_align u_align (.product(product), .es(s2_es), .exp_field(exp_field), .mant(mant),
+                      .guard(guard), .sticky(sticky), .overflow(overflow));
+  reg [7:0] s3_exp;
+  reg [22:0] s3_mant;
+  reg s3_guard, s3_sticky, s3_overflow, s3_sign, s3_valid;
+  reg [1:0] s3_special;
+
+  // Stage 4.
+  wire [31:0] result;
+  fmul_pack u_pack (.sign(s3_sign), .special(s3_special), .exp_field(s3_exp), .mant(s3_mant),
+                    .guard(s3_guard), .sticky(s3_sticky), .overflow(s3_overflow), .result(result));
+
+  always @(posedge clk) begin
+    s1_a <= {1'b1, a_frac};
+    s1_b <= {1'b1, b_frac};
+    s1_es <= es;
+    s1_sign <= sign;
+    s1_special <= special;
+    s2_sum <= csa_sum;
+    s2_carry <= csa_carry;
+    s2_es <= s1_es;
+    s2_sign <= s1_sign;
+    s2_special <= s1_special;
+    s3_exp <= exp_field;
+    s3_mant <= mant;
+    s3_guard <= guard;
+    s3_sticky <= sticky;
+    s3_overflow <= overflow;
+    s3_sign <= s2_sign;
+    s3_special <= s2_special;
+    out_result <= result;
+  end
+
+  always @(posedge clk) begin
+    if (!rst_n) begin
+      s1_valid  <= 1'b0;
+      s2_valid  <= 1'b0;
+      s3_valid  <= 1'b0;
+      out_valid <= 1'b0;
+    end else begin
+      s1_valid  <= in_valid;
+      s2_valid  <= s1_valid;
+      s3_valid  <= s2_valid;
+      out_valid <= s3_valid;
+    end
+  end
+endmodule
