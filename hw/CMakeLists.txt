@@ -15,15 +15,26 @@ set(FASTPOW_HW_fastpow_fmul ${rtl}/fastpow_fmul.v ${rtl}/fp_unpack.v ${rtl}/fmul
     ${rtl}/fmul_align.v ${rtl}/fmul_pack.v ${rtl}/fastpow_log.v ${rtl}/fastpow_exp2.v
     ${rtl}/mul_csa.v)
 
-# --- Synthesis (Yosys, generic gates) ---------------------------------------
+# --- Synthesis: Yosys generic gates, and iCE40 with nextpnr-ice40 ---------
+# hw-synth fails on a Yosys warning or latch, or when the merged unit's
+# overhead over fmul32 leaves its bounds (hw/synth/synth.py). The iCE40 part
+# runs where nextpnr-ice40 is installed (three seeds; nextpnr is
+# deterministic for a seed, so the figures repeat on any machine).
 find_program(FASTPOW_YOSYS yosys)
+find_program(FASTPOW_NEXTPNR nextpnr-ice40)
 find_program(FASTPOW_HW_PYTHON3 python3)
 if(FASTPOW_YOSYS AND FASTPOW_HW_PYTHON3)
+  set(ice40_args)
+  if(FASTPOW_NEXTPNR)
+    set(ice40_args --nextpnr ${FASTPOW_NEXTPNR} --ice40-seeds 3)
+  else()
+    message(WARNING "Fastpow hw: nextpnr-ice40 not found; hw-synth checks Yosys cells only")
+  endif()
   add_test(NAME hw-synth
            COMMAND ${FASTPOW_HW_PYTHON3} ${FASTPOW_HW_DIR}/synth/synth.py
-                   --yosys ${FASTPOW_YOSYS} --check
+                   --yosys ${FASTPOW_YOSYS} --check ${ice40_args}
                    --workdir ${CMAKE_CURRENT_BINARY_DIR}/synth)
-  set_tests_properties(hw-synth PROPERTIES TIMEOUT 300 LABELS hw)
+  set_tests_properties(hw-synth PROPERTIES TIMEOUT 900 LABELS hw)
 else()
   message(WARNING "Fastpow hw: yosys or python3 not found; the hw-synth test is skipped")
 endif()
