@@ -9,16 +9,22 @@
 #include "fastpow/Datapath.h"
 #include "fastpow/Rungs.h"
 #include "fastpow/ScalarOps.h"
+#include "fastpow/XFastpow.h"
 
 #include "fastpow/FloatBits.h"
 
-#include <cmath>
-#include <cstring>
-#include <limits>
+// C headers only: FloatBits.h.
+#include <math.h>
+#include <string.h>
 
 using namespace fastpow;
 
 extern "C" {
+
+uint32_t fastpow_xfastpow(uint32_t Funct3, uint32_t Rs1, uint32_t Rs2) {
+  ScalarOps O;
+  return xfastpow::execute(O, Funct3, Rs1, Rs2);
+}
 
 uint32_t fastpow_exponent_to_fixed(float S) {
   ScalarOps O;
@@ -84,7 +90,7 @@ double fastpow_rung_exponent_limit(int R) {
 
 uint32_t fastpow_rung_bits(int R, uint32_t BaseBits, float S) {
   if (!validRung(R))
-    return bitsOf(std::numeric_limits<float>::quiet_NaN());
+    return bitsOf(NAN);
   const Rung &Row = Rungs[R];
   ScalarOps O;
   if (Row.Poly)
@@ -92,7 +98,7 @@ uint32_t fastpow_rung_bits(int R, uint32_t BaseBits, float S) {
   if (Row.Id == RungId::Fmul)
     return fastpowFmulBits(O, BaseBits, S);
   if (Row.Needs == RungNeeds::GPU) // A model of the GPU's units, not their bits.
-    return S == 0.0f ? bitsOf(1.0f) : bitsOf(std::exp2(S * std::log2(floatOf(BaseBits))));
+    return S == 0.0f ? bitsOf(1.0f) : bitsOf(exp2f(S * log2f(floatOf(BaseBits))));
   // The paper rung and the instruction: 8.16, 16.16 from 256.
   if (S < PaperCore.ExponentLimit)
     return fastpow_bits(BaseBits, fastpow_exponent_to_fixed(S));
@@ -116,7 +122,7 @@ float fastpowf_rung_fused(int R, float Base, float S) {
 
 double fastpow_f64_fixed(double Base, uint32_t SFixed) {
   uint64_t Bits;
-  std::memcpy(&Bits, &Base, sizeof Bits);
+  memcpy(&Bits, &Base, sizeof Bits);
   ScalarOps O;
   return double(floatOf(fastpowDoubleBits(O, uint32_t(Bits >> 32),
                                           uint32_t(Bits), SFixed)));
@@ -124,7 +130,7 @@ double fastpow_f64_fixed(double Base, uint32_t SFixed) {
 
 double fastpow_f64(double Base, double S) {
   uint64_t Bits;
-  std::memcpy(&Bits, &S, sizeof Bits);
+  memcpy(&Bits, &S, sizeof Bits);
   ScalarOps O;
   uint32_t Fixed = doubleExponentToFixed(O, bitsOf(float(S)), uint32_t(Bits >> 32),
                                          uint32_t(Bits));

@@ -41,11 +41,6 @@ extern const char fastpow_xfastpow_emulation[];
 const char fastpow_xfastpow_emulation[] = "runtime/xfastpow_emulation.cpp";
 #endif
 
-uint32_t fastpow_xfastpow(uint32_t Funct3, uint32_t Rs1, uint32_t Rs2) {
-  ScalarOps O;
-  return xfastpow::execute(O, Funct3, Rs1, Rs2);
-}
-
 unsigned long fastpow_emulated_count(void) { return Emulated.load(std::memory_order_relaxed); }
 
 } // extern "C"

@@ -29,7 +29,7 @@
 #ifndef FASTPOW_DATAPATH_H
 #define FASTPOW_DATAPATH_H
 
-#include <cstdint>
+#include <stdint.h> // (C headers only: FloatBits.h)
 
 namespace fastpow {
 

@@ -13,9 +13,9 @@
 
 #include "fastpow/Datapath.h"
 
-#include <cstdint>
-#include <cstring>
-#include <limits>
+#include <math.h> // (C headers only: FloatBits.h)
+#include <stdint.h>
+#include <string.h>
 
 namespace fastpow {
 
@@ -42,7 +42,7 @@ struct Rung {
   bool targetOnly() const { return Needs != RungNeeds::Nothing; }
 };
 
-constexpr double Unbounded = std::numeric_limits<double>::infinity();
+constexpr double Unbounded = HUGE_VAL;
 
 /// Bounds: the worst case the report's search found (tools/report,
 /// docs/ACCURACY.md), rounded up. The segment rungs' absolute error peaks
@@ -105,7 +105,7 @@ inline const Rung &rung(RungId Id) { return Rungs[unsigned(Id)]; }
 
 inline const Rung *findRung(const char *Name) {
   for (const Rung &R : Rungs)
-    if (std::strcmp(R.Name, Name) == 0)
+    if (strcmp(R.Name, Name) == 0)
       return &R;
   return nullptr;
 }

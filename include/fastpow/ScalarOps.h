@@ -10,8 +10,8 @@
 
 #include "fastpow/FloatBits.h"
 
-#include <cmath>
-#include <cstdint>
+#include <math.h> // (C headers only: FloatBits.h)
+#include <stdint.h>
 
 namespace fastpow {
 
@@ -60,19 +60,19 @@ struct ScalarOps {
   static Real toReal(Word A) { return float(int32_t(A)); }
   static Real bitsToReal(Word A) { return floatOf(A); }
   static Real fmul(Real A, Real B) { return A * B; }
-  static Real fabs(Real A) { return std::fabs(A); }
+  static Real fabs(Real A) { return fabsf(A); }
   static Real minReal(Real A, float C) { return A < C ? A : C; }
   static Real maxReal(Real A, float C) { return A > C ? A : C; }
   static Real fsubFrom(float C, Real A) { return C - A; }
   static Real fsub(Real A, Real B) { return A - B; }
   static Real faddConst(Real A, float C) { return A + C; }
-  static Real fmaConst(Real A, Real X, float C) { return std::fma(A, X, C); }
+  static Real fmaConst(Real A, Real X, float C) { return fmaf(A, X, C); }
   static Real fmulConst(Real A, float C) { return A * C; }
   static Bool realAbsBelow(Real A, float C) { return A < C && A > -C; }
   static Real selectReal(Bool C, Real T, Real F) { return C ? T : F; }
   static Word realToBits(Real A) { return bitsOf(A); }
   static Word truncToWord(Real A) { return Word(int32_t(A)); }
-  static Word roundToWord(Real A) { return Word(int32_t(std::round(A))); }
+  static Word roundToWord(Real A) { return Word(int32_t(roundf(A))); }
   static Bool realIsZero(Real A) { return A == 0.0f; }
   static Bool bitsAreZero(Word A) { return floatOf(A) == 0.0f; }
   static Word recipBits(Word A) { return bitsOf(1.0f / floatOf(A)); }

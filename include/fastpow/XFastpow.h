@@ -12,7 +12,7 @@
 
 #include "fastpow/Datapath.h"
 
-#include <cstdint>
+#include <stdint.h>
 
 namespace fastpow {
 namespace xfastpow {
