@@ -4,6 +4,7 @@
 #include "Compat.h"
 
 #include "llvm/ADT/ArrayRef.h"
+#include "llvm/ADT/SmallVector.h"
 #include "llvm/ADT/StringSwitch.h"
 #include "llvm/IR/Function.h"
 #include "llvm/IR/Module.h"
@@ -55,11 +56,22 @@ const CallCostRow CortexA510{"Arm Cortex-A510 class", 49, 78, false, "cortex-a51
 const CallCostRow A64FX{"Fujitsu A64FX", 60, 118, false, "a64fx", 14.5, 118};
 // A generic AArch64 build runs on all of them: the lowest figures.
 const CallCostRow AnyAArch64{"AArch64 (any core)", 30, 49, false, "neoverse-v1", 8.0, 50};
-const CallCostRow SiFiveU74{"SiFive U74", 64, 152, false, "sifive-u74", 48.0, 152};
-const CallCostRow SiFiveP670{"SiFive P600 class", 66, 63, false, "sifive-p670", 24.0, 63};
-const CallCostRow SiFiveX280{"SiFive X280", 63, 152, false, "sifive-x280", 48.0, 152};
-const CallCostRow SpacemitX60{"SpacemiT X60", 65, 149, false, "spacemit-x60", 48.0, 149};
-const CallCostRow AnyRISCV64{"riscv64 (any core)", 63, 63, false, "sifive-x280", 48.0, 152};
+// The multiply is llvm-mca's fmul.s latency on the core's model.
+const CallCostRow SiFiveU74{"SiFive U74", 64, 152, false, "sifive-u74", 48.0, 152, 5};
+const CallCostRow SiFiveP670{"SiFive P600 class", 66, 63, false, "sifive-p670", 24.0, 63, 3};
+const CallCostRow SiFiveX280{"SiFive X280", 63, 152, false, "sifive-x280", 48.0, 152, 5};
+const CallCostRow SpacemitX60{"SpacemiT X60", 65, 149, false, "spacemit-x60", 48.0, 149, 4};
+const CallCostRow AnyRISCV64{"riscv64 (any core)", 63, 63, false, "sifive-x280", 48.0, 152, 3};
+// RISC-V without F or D (rv32im, rv64im): picolibc's powf in soft float,
+// llvm-mca's cycles through the 8,185 instructions one call executes
+// (tools/xfastpow/table1.py: qemu's trace of the rv32im build, soft-float
+// helpers included, on the core's model), and one __mulsf3 call (110
+// instructions). Both figures serve as throughput and latency: thousands of
+// cycles against a sequence of a few soft-float operations.
+const CallCostRow SoftU74{"SiFive U74 without F", 6195, 6195, false, "sifive-u74", 6195, 6195, 78, true};
+const CallCostRow SoftP670{"SiFive P600 class without F", 2255, 2255, false, "sifive-p670", 2255, 2255, 39, true};
+const CallCostRow SoftX60{"SpacemiT X60 without F", 6493, 6493, false, "spacemit-x60", 6493, 6493, 84, true};
+const CallCostRow AnySoftRISCV{"RISC-V without F (any core)", 2255, 2255, false, "sifive-p670", 2255, 2255, 39, true};
 // No measurement on other targets: the figures of the first calibration.
 const CallCostRow Generic{"generic", 56, 55, true, "", 0, 0};
 
@@ -89,6 +101,14 @@ const CoreFamily RISCV64Cores[] = {
     {"sifive-u74", &SiFiveU74},   {"sifive-u54", &SiFiveU74}, {"sifive-s76", &SiFiveU74},
     {"sifive-s54", &SiFiveU74},   {"sifive-p*", &SiFiveP670}, {"sifive-x280", &SiFiveX280},
     {"spacemit-x60", &SpacemitX60},
+};
+
+// Without F, rv64 and rv32 (the SiFive 7 series' rv32 cores share the
+// U74's pipeline model).
+const CoreFamily SoftRISCVCores[] = {
+    {"sifive-u74", &SoftU74}, {"sifive-u54", &SoftU74}, {"sifive-s76", &SoftU74},
+    {"sifive-s54", &SoftU74}, {"sifive-e7*", &SoftU74}, {"sifive-x280", &SoftU74},
+    {"sifive-p*", &SoftP670}, {"spacemit-x60", &SoftX60},
 };
 
 const CallCostRow *familyRow(ArrayRef<CoreFamily> Cores, StringRef CPU) {
@@ -133,10 +153,31 @@ Vendor vendorOf(StringRef CPU) {
       .Default(Vendor::Unknown);
 }
 
+/// RISC-V code without hardware float: "target-features" turns F off and
+/// Zfinx (float in the integer registers) is not on. (No attribute: the
+/// subtarget's default, taken as hardware float.)
+bool softFloatRISCV(const Function &F) {
+  StringRef Features = F.getFnAttribute("target-features").getValueAsString();
+  bool NoF = false, HardFloat = false;
+  SmallVector<StringRef, 32> Parts;
+  Features.split(Parts, ',');
+  for (StringRef P : Parts) {
+    NoF |= P == "-f";
+    HardFloat |= P == "+f" || P == "+zfinx";
+  }
+  return NoF && !HardFloat;
+}
+
 } // namespace
 
 const CallCostRow &callCostRow(const Function &F) {
   Triple T = compat::targetTriple(*F.getParent());
+  if (T.isRISCV() && softFloatRISCV(F)) {
+    for (const char *Attr : {"target-cpu", "tune-cpu"})
+      if (const CallCostRow *Row = familyRow(SoftRISCVCores, F.getFnAttribute(Attr).getValueAsString()))
+        return *Row;
+    return AnySoftRISCV;
+  }
   if (T.isAArch64() || T.isRISCV64()) {
     for (const char *Attr : {"target-cpu", "tune-cpu"}) {
       StringRef CPU = F.getFnAttribute(Attr).getValueAsString();

@@ -39,6 +39,15 @@ struct CallCostRow {
   /// remarks and docs beside the calibrated figure.
   const char *Mcpu;
   double McaThroughput, McaLatency;
+  /// The cycles of one float multiply on the family: llvm-mca's fmul.s
+  /// latency, or without F the soft-float __mulsf3 call
+  /// (tools/xfastpow/table1.py). What a multiply chain's step costs where
+  /// the Fastpow instruction (latency xfastpow::LatencyCycles) could take
+  /// its place.
+  double MultiplyCycles = 4;
+  /// The family's row for code without hardware float (RISC-V without F):
+  /// picolibc's soft-float powf, thousands of cycles.
+  bool SoftFloat = false;
 };
 
 /// The row for \p F's target CPU ("target-cpu", then "tune-cpu"): Zen for
@@ -47,6 +56,8 @@ struct CallCostRow {
 /// it pays on every CPU. AArch64 and riscv64 have a row per core family
 /// from llvm-mca on glibc's own powf, and a generic build the lowest of
 /// its ISA's; other targets keep the first calibration's generic row.
+/// RISC-V code without hardware float (rv32 or rv64, "-f" and no Zfinx
+/// in "target-features") takes the soft-float rows.
 const CallCostRow &callCostRow(const llvm::Function &F);
 
 /// The library call's throughput cost per element of \p Elt (double pow

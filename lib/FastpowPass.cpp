@@ -179,6 +179,8 @@ OptimizationRemark transformedRemark(const PowCall &P, const Plan &Pl, bool InLo
     if (Pl.LatencyCosted)
       R << ", latency " << ore::NV("Latency", unsigned(Pl.FastLatency)) << " against "
         << ore::NV("CallLatency", unsigned(Pl.CallLatency));
+    if (!Pl.ChainCostText.empty())
+      R << "; " << ore::NV("ChainCost", Pl.ChainCostText);
     // (A call that pays only vectorized gets its remark from finalize,
     // which knows whether the loop vectorized: LoopChoice.h.)
     return R;

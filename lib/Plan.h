@@ -85,6 +85,10 @@ struct Plan {
   /// vectorizes: kept where the vectorizer widens it, and the call put back
   /// where it does not (LoopChoice.h; clang's pipeline only).
   bool OnlyIfVectorized = false;
+  /// Where the Fastpow instruction and a multiply chain competed for a
+  /// constant integer exponent: both costs, for the remark (no effect on
+  /// the code).
+  std::string ChainCostText;
   /// Such a call goes through the module's shared helper for its plan
   /// (SharedSequences.h): the guard and the sequence out of line.
   bool Shared = false;

@@ -7,6 +7,7 @@
 #include "Lowering.h"
 
 #include "fastpow/Scene.h"
+#include "fastpow/XFastpow.h"
 
 #include "llvm/ADT/SmallPtrSet.h"
 #include "llvm/ADT/StringExtras.h"
@@ -483,6 +484,44 @@ LoweringCost CostCache::get(const PowCall &P, const Plan &Pl, const TargetTransf
   return It->second;
 }
 
+/// A constant integer exponent where the Fastpow instruction may take the
+/// call: the instruction where the chain's multiplies cost more than its
+/// latency by the margin (soft-float multiplies, or a chain longer than the
+/// unit's 4 cycles), the chain where they do not (it is exact), and the
+/// chain whenever the instruction's plan left the call.
+static Decision chainOrInstruction(Plan Chain, Decision Instruction, const Function &F,
+                                   const CostContext &Ctx) {
+  // clang's early run has no guards yet: the optimizer's run weighs the two.
+  if (Instruction.MissedName && Ctx.LeaveChoices)
+    return Decision::leave("LaterRun", "the chain and the instruction are weighed by the "
+                                       "optimizer's run of the pass");
+  if (Instruction.MissedName || !Instruction.P.usesInstruction())
+    return Decision::take(std::move(Chain));
+  const CallCostRow &Row = callCostRow(F);
+  unsigned Multiplies = chainMultiplies(Chain.ChainN);
+  double ChainCycles = Multiplies * Row.MultiplyCycles;
+  double InsnCycles = std::max<double>(xfastpow::LatencyCycles, Instruction.P.LatencyCosted
+                                                                    ? Instruction.P.FastLatency
+                                                                    : 0);
+  double Margin = Ctx.Enforce ? Ctx.MinGain : 1;
+  std::string Costs =
+      formatv("a chain of {0} multipl{1} would take {2} cycles ({0} x {3}, {4} on {5}) "
+              "against the instruction's {6}",
+              Multiplies, Multiplies == 1 ? "y" : "ies", number(ChainCycles),
+              number(Row.MultiplyCycles),
+              Row.SoftFloat ? "a soft-float __mulsf3" : "fmul.s's latency", Row.Family,
+              number(InsnCycles))
+          .str();
+  if (ChainCycles > InsnCycles * Margin) {
+    Instruction.P.ChainCostText = "the instruction, not a multiply chain: " + Costs;
+    return Instruction;
+  }
+  Chain.ChainCostText = "the multiply chain stays: it is exact, and " + Costs;
+  if (Margin > 1)
+    Chain.ChainCostText += ", which the instruction must beat by " + number(Margin) + "x";
+  return Decision::take(std::move(Chain));
+}
+
 Decision planPow(const PowCall &P, const TargetLibraryInfo &TLI,
                  const TargetTransformInfo &TTI, const SimplifyQuery &SQ,
                  const FastpowOptions &Opts, bool InLoop, bool OptedIn,
@@ -519,9 +558,113 @@ Decision planPow(const PowCall &P, const TargetLibraryInfo &TLI,
   auto costedPlan = [&](const Plan &Candidate) { return costed(P, Candidate, TTI, Ctx); };
   FastMathFlags FMF = cast<FPMathOperator>(P.Call)->getFastMathFlags();
 
-  // Exponents that need no approximation at all.
   std::optional<double> S = constantExponent(P.exponent());
   Pl.ExponentIsConstant = S.has_value();
+
+  // Everything but the exact forms: the rungs' sequences, costed.
+  auto planApproximation = [&]() -> Decision {
+    // Without a budget the scope is specular: an exponent below 1 is gamma or
+    // tone mapping, where a 2% error shows in every pixel.
+    if (S && *S > 0 && *S < 1 && !Opts.hasBudget())
+      return Decision::leave(
+          "NotSpecular",
+          formatv("the exponent {0} is below 1 (gamma or tone mapping, not a "
+                  "specular exponent); give an error budget "
+                  "(-fast-specular-max-abs-error=E, fastpow<max-abs-error=E>) to "
+                  "transform it",
+                  number(*S))
+              .str());
+
+    // The same for every constant a select or phi can give the exponent: all
+    // below 1, the call is left; some, those arms stay exact behind s >= 1.
+    bool KeepBelowOneExact = false;
+    if (!S && !Opts.hasBudget() && !P.hasIntegerExponent()) {
+      ExponentArms Arms = exponentArms(P.exponent());
+      if (!Arms.Constants.empty() && Arms.allBelowOne())
+        return Decision::leave(
+            "NotSpecular",
+            "every exponent a select or phi gives this call is below 1 (gamma or "
+            "tone mapping, not a specular exponent); give an error budget "
+            "(-fast-specular-max-abs-error=E, fastpow<max-abs-error=E>) to "
+            "transform it");
+      KeepBelowOneExact = Arms.anyBelowOne();
+    }
+
+    // Past this point double calls would be computed in single precision. An
+    // integer exponent would have been a multiply chain in double: say that.
+    if (Pl.IsDouble && !Opts.AllowDouble && !FMF.approxFunc()) {
+      if (S && chainExponent(*S, Opts))
+        return Decision::leave(
+            "DoubleNotAllowed",
+            formatv("a double pow with the integer exponent {0} would become {1} multiplies "
+                    "in double, which round unlike pow; that needs -fast-specular-double "
+                    "(fastpow<double>) or afn on the call",
+                    number(*S), chainMultiplies(unsigned(*S)))
+                .str());
+      return Decision::leave(
+          "DoubleNotAllowed",
+          "double pow is computed in single precision only with "
+          "-fast-specular-double (fastpow<double>) or afn on the call");
+    }
+
+    FPRange Base = computeFPRange(P.base(), SQ.getWithInstruction(P.Call));
+    if (FMF.noNaNs()) // A NaN argument would make the call poison.
+      Base.MayBeNaN = false;
+    if (P.BaseNonNegative) // OpenCL's powr: x < 0 is outside its definition.
+      Base.Lo = std::max(Base.Lo, 0.0);
+    // A scene file is the user's promise about its specular calls: those
+    // with a run-time exponent or one of the scene's.
+    const Scene *Sc = Opts.SceneFacts ? &*Opts.SceneFacts : nullptr;
+    if (Sc && (!S || Sc->hasExponent(*S))) {
+      Base.Lo = std::max(Base.Lo, Sc->BaseLo);
+      Base.Hi = std::min(Base.Hi, Sc->BaseHi);
+      Base.MayBeNaN = false;
+      Pl.FromScene = true;
+    } else {
+      Sc = nullptr;
+    }
+
+    // The rungs the options allow, each planned and costed; the cheapest wins
+    // (without a budget there is one: the named rung, or fmul).
+    std::string NoRungWhy;
+    SmallVector<RungId, NumRungs> Candidates =
+        candidateRungs(Opts, Pl.IsDouble, compat::targetTriple(*P.Call->getModule()),
+                       Ty->isVectorTy(), NoRungWhy);
+    if (Candidates.empty())
+      return Decision::leave("NoRungWithinBudget", NoRungWhy);
+    // The cheapest scalar form for the target: outside loops, a constant
+    // exponent below 256 may take the paper's integer datapath instead of the
+    // default fmul (same segments, same bound; no conversions between the
+    // integer and float registers), where the target's costs say it is
+    // cheaper. In loops fmul stays: it is the one that vectorizes well.
+    if (!Opts.Rung && !Opts.hasBudget() && !Pl.IsDouble && !InLoop && !Ty->isVectorTy() &&
+        S && *S < PaperCore.ExponentLimit && Candidates.size() == 1 &&
+        Candidates[0] == RungId::Fmul &&
+        compat::targetTriple(*P.Call->getModule()).getArch() != Triple::UnknownArch)
+      Candidates.push_back(RungId::Paper);
+    // A polynomial rung also has its fused form where the target has fast FMA:
+    // the cheaper of the two is emitted.
+    bool FastFMA = hasFastFMA(TTI, Ty, *P.Call->getModule());
+    std::optional<Decision> Best, FirstLeft;
+    for (RungId R : Candidates)
+      for (bool Fused : {false, true}) {
+        if (Fused && (!rung(R).Poly || !FastFMA))
+          continue;
+        Plan Candidate = Pl;
+        Candidate.Fused = Fused;
+        Decision D =
+            planWithRung(P, Candidate, Base, S, KeepBelowOneExact, Sc, R, Opts, costedPlan);
+        if (D.MissedName) {
+          if (!FirstLeft)
+            FirstLeft = std::move(D);
+        } else if (!Best || D.P.FastCost < Best->P.FastCost) {
+          Best = std::move(D);
+        }
+      }
+    return Best ? std::move(*Best) : std::move(*FirstLeft);
+  };
+
+  // Exponents that need no approximation at all.
   if (S) {
     Pl.Exponent = *S;
     if (*S == 0) {
@@ -532,111 +675,19 @@ Decision planPow(const PowCall &P, const TargetLibraryInfo &TLI,
     // chains round, which double calls allow only with permission.
     bool ChainAllowed = !Pl.IsDouble || *S <= 2 || Opts.AllowDouble || FMF.approxFunc();
     if (ChainAllowed && chainExponent(*S, Opts)) {
-      Pl.How = Strategy::Chain;
-      Pl.ChainN = unsigned(*S);
-      return Decision::take(Pl);
+      Plan Chain = Pl;
+      Chain.How = Strategy::Chain;
+      Chain.ChainN = unsigned(*S);
+      // Where the Fastpow instruction may take the call, the chain competes
+      // with it; elsewhere it is the cheapest exact form.
+      if (Pl.IsDouble || Ty->isVectorTy() || !Opts.XFastpow ||
+          !compat::targetTriple(*P.Call->getModule()).isRISCV())
+        return Decision::take(Chain);
+      return chainOrInstruction(std::move(Chain), planApproximation(), *P.Call->getFunction(),
+                                Ctx);
     }
   }
-
-  // Without a budget the scope is specular: an exponent below 1 is gamma or
-  // tone mapping, where a 2% error shows in every pixel.
-  if (S && *S > 0 && *S < 1 && !Opts.hasBudget())
-    return Decision::leave(
-        "NotSpecular",
-        formatv("the exponent {0} is below 1 (gamma or tone mapping, not a "
-                "specular exponent); give an error budget "
-                "(-fast-specular-max-abs-error=E, fastpow<max-abs-error=E>) to "
-                "transform it",
-                number(*S))
-            .str());
-
-  // The same for every constant a select or phi can give the exponent: all
-  // below 1, the call is left; some, those arms stay exact behind s >= 1.
-  bool KeepBelowOneExact = false;
-  if (!S && !Opts.hasBudget() && !P.hasIntegerExponent()) {
-    ExponentArms Arms = exponentArms(P.exponent());
-    if (!Arms.Constants.empty() && Arms.allBelowOne())
-      return Decision::leave(
-          "NotSpecular",
-          "every exponent a select or phi gives this call is below 1 (gamma or "
-          "tone mapping, not a specular exponent); give an error budget "
-          "(-fast-specular-max-abs-error=E, fastpow<max-abs-error=E>) to "
-          "transform it");
-    KeepBelowOneExact = Arms.anyBelowOne();
-  }
-
-  // Past this point double calls would be computed in single precision. An
-  // integer exponent would have been a multiply chain in double: say that.
-  if (Pl.IsDouble && !Opts.AllowDouble && !FMF.approxFunc()) {
-    if (S && chainExponent(*S, Opts))
-      return Decision::leave(
-          "DoubleNotAllowed",
-          formatv("a double pow with the integer exponent {0} would become {1} multiplies "
-                  "in double, which round unlike pow; that needs -fast-specular-double "
-                  "(fastpow<double>) or afn on the call",
-                  number(*S), chainMultiplies(unsigned(*S)))
-              .str());
-    return Decision::leave(
-        "DoubleNotAllowed",
-        "double pow is computed in single precision only with "
-        "-fast-specular-double (fastpow<double>) or afn on the call");
-  }
-
-  FPRange Base = computeFPRange(P.base(), SQ.getWithInstruction(P.Call));
-  if (FMF.noNaNs()) // A NaN argument would make the call poison.
-    Base.MayBeNaN = false;
-  if (P.BaseNonNegative) // OpenCL's powr: x < 0 is outside its definition.
-    Base.Lo = std::max(Base.Lo, 0.0);
-  // A scene file is the user's promise about its specular calls: those
-  // with a run-time exponent or one of the scene's.
-  const Scene *Sc = Opts.SceneFacts ? &*Opts.SceneFacts : nullptr;
-  if (Sc && (!S || Sc->hasExponent(*S))) {
-    Base.Lo = std::max(Base.Lo, Sc->BaseLo);
-    Base.Hi = std::min(Base.Hi, Sc->BaseHi);
-    Base.MayBeNaN = false;
-    Pl.FromScene = true;
-  } else {
-    Sc = nullptr;
-  }
-
-  // The rungs the options allow, each planned and costed; the cheapest wins
-  // (without a budget there is one: the named rung, or fmul).
-  std::string NoRungWhy;
-  SmallVector<RungId, NumRungs> Candidates =
-      candidateRungs(Opts, Pl.IsDouble, compat::targetTriple(*P.Call->getModule()),
-                     Ty->isVectorTy(), NoRungWhy);
-  if (Candidates.empty())
-    return Decision::leave("NoRungWithinBudget", NoRungWhy);
-  // The cheapest scalar form for the target: outside loops, a constant
-  // exponent below 256 may take the paper's integer datapath instead of the
-  // default fmul (same segments, same bound; no conversions between the
-  // integer and float registers), where the target's costs say it is
-  // cheaper. In loops fmul stays: it is the one that vectorizes well.
-  if (!Opts.Rung && !Opts.hasBudget() && !Pl.IsDouble && !InLoop && !Ty->isVectorTy() &&
-      S && *S < PaperCore.ExponentLimit && Candidates.size() == 1 &&
-      Candidates[0] == RungId::Fmul &&
-      compat::targetTriple(*P.Call->getModule()).getArch() != Triple::UnknownArch)
-    Candidates.push_back(RungId::Paper);
-  // A polynomial rung also has its fused form where the target has fast FMA:
-  // the cheaper of the two is emitted.
-  bool FastFMA = hasFastFMA(TTI, Ty, *P.Call->getModule());
-  std::optional<Decision> Best, FirstLeft;
-  for (RungId R : Candidates)
-    for (bool Fused : {false, true}) {
-      if (Fused && (!rung(R).Poly || !FastFMA))
-        continue;
-      Plan Candidate = Pl;
-      Candidate.Fused = Fused;
-      Decision D =
-          planWithRung(P, Candidate, Base, S, KeepBelowOneExact, Sc, R, Opts, costedPlan);
-      if (D.MissedName) {
-        if (!FirstLeft)
-          FirstLeft = std::move(D);
-      } else if (!Best || D.P.FastCost < Best->P.FastCost) {
-        Best = std::move(D);
-      }
-    }
-  return Best ? std::move(*Best) : std::move(*FirstLeft);
+  return planApproximation();
 }
 
 } // namespace fastpow

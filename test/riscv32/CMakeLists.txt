@@ -10,10 +10,7 @@
 if(FASTPOW_SANITIZE)
   return()
 endif()
-set(picolibc /usr/lib/picolibc/riscv64-unknown-elf)
-find_program(FASTPOW_QEMU_RISCV32 qemu-system-riscv32)
-find_program(FASTPOW_RISCV_ELF_GCC riscv64-unknown-elf-gcc)
-if(NOT FASTPOW_QEMU_RISCV32 OR NOT FASTPOW_RISCV_ELF_GCC OR NOT EXISTS ${picolibc}/include/math.h)
+if(NOT FASTPOW_QEMU_RISCV32 OR NOT FASTPOW_RISCV_ELF_GCC OR NOT EXISTS ${FASTPOW_PICOLIBC}/include/math.h)
   message(WARNING "Fastpow: no qemu-system-riscv32, riscv64-unknown-elf-gcc or picolibc "
                   "(apt-get install qemu-system-misc gcc-riscv64-unknown-elf "
                   "picolibc-riscv64-unknown-elf): the riscv32 tests are skipped")
@@ -24,34 +21,15 @@ set(riscv ${CMAKE_SOURCE_DIR}/test/riscv)
 set(render ${CMAKE_SOURCE_DIR}/tools/render)
 set(xfastpow -mllvm -fast-specular -mllvm -fast-specular-isa=xfastpow)
 set(budget -mllvm -fast-specular-max-abs-error=0.02)
-# The qemu virt machine's RAM starts at 0x80000000: code there, data above.
-set(memory -Wl,--defsym=__flash=0x80000000 -Wl,--defsym=__flash_size=0x400000
-           -Wl,--defsym=__ram=0x80400000 -Wl,--defsym=__ram_size=0x3C00000)
-
 foreach(config rv32im:ilp32 rv32imf:ilp32f)
   string(REPLACE ":" ";" parts ${config})
   list(GET parts 0 march)
   list(GET parts 1 mabi)
   set(out ${CMAKE_CURRENT_BINARY_DIR}/${march})
   file(MAKE_DIRECTORY ${out})
-  set(rv --target=riscv32-unknown-elf -march=${march} -mabi=${mabi} -O2 -isystem ${picolibc}/include)
+  set(rv --target=riscv32-unknown-elf -march=${march} -mabi=${mabi} -O2 -isystem ${FASTPOW_PICOLIBC}/include)
 
-  # The bare-metal runtime: C headers only, no C++ library.
-  set(runtime_objects)
-  foreach(src fastpow.cpp xfastpow_machine.cpp xfastpow_machine.S)
-    set(obj ${out}/rt_${src}.o)
-    if(src MATCHES "\\.cpp$")
-      set(lang -x c++ -std=c++17 -fno-exceptions -fno-rtti -nostdinc++ -ffp-contract=off -fno-fast-math)
-    else()
-      set(lang)
-    endif()
-    add_custom_command(OUTPUT ${obj}
-      COMMAND ${FASTPOW_CLANG} ${rv} ${lang} -I${CMAKE_SOURCE_DIR}/include -MD -MF ${obj}.d
-              -c ${CMAKE_SOURCE_DIR}/runtime/${src} -o ${obj}
-      DEPENDS ${CMAKE_SOURCE_DIR}/runtime/${src} DEPFILE ${obj}.d
-      COMMENT "Compiling the runtime's ${src} for ${march}" VERBATIM)
-    list(APPEND runtime_objects ${obj})
-  endforeach()
+  fastpow_bare_metal_runtime(OUT runtime_objects DIR ${out} MARCH ${march} FLAGS ${rv})
 
   fastpow_compile_kernel(OUTPUT ${out}/kernels_xfastpow.o SOURCE ${riscv}/kernels_xfastpow.c
     PREFIX xk FLAGS ${rv} ${xfastpow})
@@ -73,15 +51,13 @@ foreach(config rv32im:ilp32 rv32imf:ilp32f)
   set(objects ${out}/kernels_xfastpow.o ${out}/kernels_exec.o ${out}/shade_xfastpow.o
               ${plain_objects} ${runtime_objects})
   add_custom_command(OUTPUT ${out}/xfastpow-test.elf
-    COMMAND ${FASTPOW_RISCV_ELF_GCC} -march=${march} -mabi=${mabi} --specs=picolibc.specs
-            --oslib=semihost --crt0=semihost ${memory} ${objects} -lm -o ${out}/xfastpow-test.elf
+    COMMAND ${FASTPOW_RISCV_ELF_GCC} -march=${march} -mabi=${mabi} ${FASTPOW_BARE_METAL_LINK}
+            ${objects} -lm -o ${out}/xfastpow-test.elf
     DEPENDS ${objects} COMMENT "Linking xfastpow-test for ${march} (picolibc)" VERBATIM)
   add_custom_target(fastpow-riscv32-${march} ALL DEPENDS ${out}/xfastpow-test.elf)
 
   add_test(NAME xfastpow-${march}-qemu
-    COMMAND ${FASTPOW_QEMU_RISCV32} -machine virt -m 128M -bios none -nographic -monitor none
-            -serial none -semihosting-config enable=on,target=native
-            -kernel ${out}/xfastpow-test.elf)
+    COMMAND ${FASTPOW_QEMU_RISCV32} ${FASTPOW_BARE_METAL_QEMU_ARGS} ${out}/xfastpow-test.elf)
   set_tests_properties(xfastpow-${march}-qemu PROPERTIES TIMEOUT 600
     PASS_REGULAR_EXPRESSION "xfastpow: [0-9]+ results checked against the paper rung, 0 mismatches")
 endforeach()
