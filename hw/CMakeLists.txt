@@ -8,12 +8,12 @@ set(FASTPOW_HW_DIR ${CMAKE_CURRENT_SOURCE_DIR})
 # Each design's sources (the pieces are shared: hw/README.md).
 set(rtl ${FASTPOW_HW_DIR}/rtl)
 set(FASTPOW_HW_UNIT ${rtl}/fastpow_unit.v ${rtl}/fp_unpack.v ${rtl}/fastpow_log.v
-    ${rtl}/fastpow_exp2.v ${rtl}/mul_csa.v)
-set(FASTPOW_HW_fmul32 ${rtl}/fmul32.v ${rtl}/fp_unpack.v ${rtl}/fmul_prepare.v
-    ${rtl}/fmul_align.v ${rtl}/fmul_pack.v ${rtl}/mul_csa.v)
-set(FASTPOW_HW_fastpow_fmul ${rtl}/fastpow_fmul.v ${rtl}/fp_unpack.v ${rtl}/fmul_prepare.v
-    ${rtl}/fmul_align.v ${rtl}/fmul_pack.v ${rtl}/fastpow_log.v ${rtl}/fastpow_exp2.v
-    ${rtl}/mul_csa.v)
+    ${rtl}/fastpow_exp2.v ${rtl}/mul_csa.v ${rtl}/valid_pipe.v)
+set(fmul_pieces ${rtl}/fp_unpack.v ${rtl}/fmul_unpack.v ${rtl}/fmul_align.v ${rtl}/fmul_pack.v
+    ${rtl}/mul_csa.v ${rtl}/valid_pipe.v)
+set(FASTPOW_HW_fmul32 ${rtl}/fmul32.v ${fmul_pieces})
+set(FASTPOW_HW_fastpow_fmul ${rtl}/fastpow_fmul.v ${rtl}/fastpow_log.v ${rtl}/fastpow_exp2.v
+    ${fmul_pieces})
 
 # --- Synthesis: Yosys generic gates, and iCE40 with nextpnr-ice40 ---------
 # hw-synth fails on a Yosys warning or latch, or when the merged unit's
@@ -65,7 +65,7 @@ if(FASTPOW_VERILATOR)
   endforeach()
   add_test(NAME hw-lint-mul24
            COMMAND ${FASTPOW_VERILATOR} --lint-only -Wall --top-module mul24
-                   ${FASTPOW_HW_DIR}/rtl/mul24.v ${FASTPOW_HW_DIR}/rtl/mul_csa.v)
+                   ${rtl}/mul24.v ${rtl}/mul_csa.v)
   set_tests_properties(hw-lint-mul24 PROPERTIES LABELS hw)
 endif()
 

@@ -20,22 +20,17 @@ module fastpow_fmul (
     input  wire        in_op,
     input  wire [31:0] in_a,
     input  wire [31:0] in_b,
-    output reg         out_valid,
+    output wire        out_valid,
     output reg  [31:0] out_result
 );
   // Stage 1: both operands unpacked (in_a's renormalization serves both
   // modes), the multiplier's exponent and class, Fastpow's log and flags.
-  wire a_zero, a_inf, a_nan, b_zero, b_inf, b_nan;
-  wire [9:0] a_exp, b_exp, es;
+  wire a_zero, sign;
+  wire [9:0] a_exp, es;
   wire [22:0] a_frac, b_frac;
-  wire sign;
   wire [1:0] special;
-  fp_unpack u_a (.x(in_a), .zero(a_zero), .inf(a_inf), .nan(a_nan), .exp(a_exp), .frac(a_frac));
-  fp_unpack u_b (.x(in_b), .zero(b_zero), .inf(b_inf), .nan(b_nan), .exp(b_exp), .frac(b_frac));
-  fmul_prepare u_prep (
-      .sign_a(in_a[31]), .zero_a(a_zero), .inf_a(a_inf), .nan_a(a_nan), .exp_a(a_exp),
-      .sign_b(in_b[31]), .zero_b(b_zero), .inf_b(b_inf), .nan_b(b_nan), .exp_b(b_exp),
-      .sign(sign), .es(es), .special(special));
+  fmul_unpack u_unpack (.a(in_a), .b(in_b), .a_zero(a_zero), .a_exp(a_exp), .a_frac(a_frac),
+                        .b_frac(b_frac), .sign(sign), .es(es), .special(special));
   wire [31:0] neglog;
   wire force_res, force_one;
   fastpow_log u_log (.x(in_a), .x_zero(a_zero), .exp(a_exp), .frac(a_frac),
@@ -45,7 +40,7 @@ module fastpow_fmul (
   reg [23:0] s1_b;
   reg [9:0] s1_es;
   reg [1:0] s1_special;
-  reg s1_op, s1_sign, s1_force, s1_one, s1_valid;
+  reg s1_op, s1_sign, s1_force, s1_one;
 
   // Stage 2: the shared array.
   wire [48:0] csa_sum, csa_carry;
@@ -53,7 +48,7 @@ module fastpow_fmul (
   reg [48:0] s2_sum, s2_carry;
   reg [9:0] s2_es;
   reg [1:0] s2_special;
-  reg s2_op, s2_sign, s2_force, s2_one, s2_valid;
+  reg s2_op, s2_sign, s2_force, s2_one;
 
   // Stage 3: the shared final adder; the multiplier's alignment and
   // Fastpow's underflow compare, n and y (product in 16.32, shift 9).
@@ -70,7 +65,7 @@ module fastpow_fmul (
   reg s3_guard, s3_sticky, s3_overflow, s3_sign;
   reg [6:0] s3_n;
   reg [22:0] s3_y;
-  reg s3_uf, s3_op, s3_force, s3_one, s3_valid;
+  reg s3_uf, s3_op, s3_force, s3_one;
 
   // Stage 4: rounding or 2^eta, then the mode's result.
   wire [31:0] mul_result, pow_result;
@@ -113,19 +108,8 @@ module fastpow_fmul (
     out_result <= s3_op ? pow_result : mul_result;
   end
 
-  always @(posedge clk) begin
-    if (!rst_n) begin
-      s1_valid  <= 1'b0;
-      s2_valid  <= 1'b0;
-      s3_valid  <= 1'b0;
-      out_valid <= 1'b0;
-    end else begin
-      s1_valid  <= in_valid;
-      s2_valid  <= s1_valid;
-      s3_valid  <= s2_valid;
-      out_valid <= s3_valid;
-    end
-  end
+  valid_pipe #(.STAGES(4)) u_valid (.clk(clk), .rst_n(rst_n), .in_valid(in_valid),
+                                .out_valid(out_valid));
 
   wire unused_ok = &{1'b0, neglog[6:0], product[8:0]};
 endmodule

@@ -44,7 +44,7 @@ module fastpow_unit #(
     input  wire        in_wide,
     input  wire [31:0] in_base,
     input  wire [31:0] in_exp,
-    output reg         out_valid,
+    output wire        out_valid,
     output reg  [31:0] out_result
 );
   localparam WA = (WIDE != 0) ? 32 : 25;  // log operand
@@ -81,7 +81,7 @@ module fastpow_unit #(
 
   reg [WA-1:0] s1_a;
   reg [WB-1:0] s1_b;
-  reg s1_force, s1_one, s1_valid;
+  reg s1_force, s1_one;
 
   // ------------------------------------------------------------------
   // Stage 2: partial products -> carry-save sum + carry.
@@ -97,14 +97,14 @@ module fastpow_unit #(
       .carry(csa_carry)
   );
   reg [W-1:0] s2_sum, s2_carry;
-  reg s2_force, s2_one, s2_valid;
+  reg s2_force, s2_one;
 
   // ------------------------------------------------------------------
   // Stage 3: final adder, underflow, n and y.
   // ------------------------------------------------------------------
   wire [W-1:0] product = s2_sum + s2_carry;
   wire underflow = (product[W-1:23+PS] >= 126);
-  reg s3_uf, s3_force, s3_one, s3_valid;
+  reg s3_uf, s3_force, s3_one;
   reg [6:0] s3_n;
   reg [22:0] s3_y;
 
@@ -133,19 +133,8 @@ module fastpow_unit #(
     out_result <= result;
   end
 
-  always @(posedge clk) begin
-    if (!rst_n) begin
-      s1_valid  <= 1'b0;
-      s2_valid  <= 1'b0;
-      s3_valid  <= 1'b0;
-      out_valid <= 1'b0;
-    end else begin
-      s1_valid  <= in_valid;
-      s2_valid  <= s1_valid;
-      s3_valid  <= s2_valid;
-      out_valid <= s3_valid;
-    end
-  end
+  valid_pipe #(.STAGES(4)) u_valid (.clk(clk), .rst_n(rst_n), .in_valid(in_valid),
+                                .out_valid(out_valid));
 
   // Bits that do not influence the result (named *unused* for the linter):
   // the exponent's top byte in 8.16-only units, the product's low bits,

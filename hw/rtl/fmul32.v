@@ -8,8 +8,8 @@
 // (an input sampled on edge E is on out_result from edge E+3 to E+4).
 // rst_n (synchronous, active low) clears the valid bits only.
 // Stages:
-//  1 fp_unpack of both operands (subnormals renormalized by a leading-zero
-//    count and a shift), fmul_prepare (sign, exponent sum, class)
+//  1 fmul_unpack: fp_unpack of both operands (subnormals renormalized by a
+//    leading-zero count and a shift), sign, exponent sum, class
 //  2 24x24 partial products -> carry-save sum + carry (mul_csa)
 //  3 final 48-bit adder, fmul_align (normalize by one bit, or shift a
 //    subnormal result right; guard and sticky)
@@ -20,24 +20,19 @@ module fmul32 (
     input  wire        in_valid,
     input  wire [31:0] in_a,
     input  wire [31:0] in_b,
-    output reg         out_valid,
+    output wire        out_valid,
     output reg  [31:0] out_result
 );
   // Stage 1.
-  wire a_zero, a_inf, a_nan, b_zero, b_inf, b_nan;
-  wire [9:0] a_exp, b_exp, es;
+  wire a_zero, sign;
+  wire [9:0] a_exp, es;
   wire [22:0] a_frac, b_frac;
-  wire sign;
   wire [1:0] special;
-  fp_unpack u_a (.x(in_a), .zero(a_zero), .inf(a_inf), .nan(a_nan), .exp(a_exp), .frac(a_frac));
-  fp_unpack u_b (.x(in_b), .zero(b_zero), .inf(b_inf), .nan(b_nan), .exp(b_exp), .frac(b_frac));
-  fmul_prepare u_prep (
-      .sign_a(in_a[31]), .zero_a(a_zero), .inf_a(a_inf), .nan_a(a_nan), .exp_a(a_exp),
-      .sign_b(in_b[31]), .zero_b(b_zero), .inf_b(b_inf), .nan_b(b_nan), .exp_b(b_exp),
-      .sign(sign), .es(es), .special(special));
+  fmul_unpack u_unpack (.a(in_a), .b(in_b), .a_zero(a_zero), .a_exp(a_exp), .a_frac(a_frac),
+                        .b_frac(b_frac), .sign(sign), .es(es), .special(special));
   reg [23:0] s1_a, s1_b;
   reg [9:0] s1_es;
-  reg s1_sign, s1_valid;
+  reg s1_sign;
   reg [1:0] s1_special;
 
   // Stage 2.
@@ -45,7 +40,7 @@ module fmul32 (
   mul_csa #(.WA(24), .WB(24)) u_csa (.a(s1_a), .b(s1_b), .sum(csa_sum), .carry(csa_carry));
   reg [47:0] s2_sum, s2_carry;
   reg [9:0] s2_es;
-  reg s2_sign, s2_valid;
+  reg s2_sign;
   reg [1:0] s2_special;
 
   // Stage 3.
@@ -57,7 +52,7 @@ module fmul32 (
                       .guard(guard), .sticky(sticky), .overflow(overflow));
   reg [7:0] s3_exp;
   reg [22:0] s3_mant;
-  reg s3_guard, s3_sticky, s3_overflow, s3_sign, s3_valid;
+  reg s3_guard, s3_sticky, s3_overflow, s3_sign;
   reg [1:0] s3_special;
 
   // Stage 4.
@@ -86,17 +81,8 @@ module fmul32 (
     out_result <= result;
   end
 
-  always @(posedge clk) begin
-    if (!rst_n) begin
-      s1_valid  <= 1'b0;
-      s2_valid  <= 1'b0;
-      s3_valid  <= 1'b0;
-      out_valid <= 1'b0;
-    end else begin
-      s1_valid  <= in_valid;
-      s2_valid  <= s1_valid;
-      s3_valid  <= s2_valid;
-      out_valid <= s3_valid;
-    end
-  end
+  valid_pipe #(.STAGES(4)) u_valid (.clk(clk), .rst_n(rst_n), .in_valid(in_valid),
+                                .out_valid(out_valid));
+
+  wire unused_ok = &{1'b0, a_zero, a_exp};  // (the merged unit's log reads them)
 endmodule

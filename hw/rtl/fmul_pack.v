@@ -5,7 +5,7 @@
 // Combinational, Verilog-2005.
 module fmul_pack (
     input  wire        sign,
-    input  wire [ 1:0] special,    // fmul_prepare's
+    input  wire [ 1:0] special,    // fmul_unpack's
     input  wire [ 7:0] exp_field,
     input  wire [22:0] mant,
     input  wire        guard,

@@ -9,7 +9,9 @@ multiplier merged with the Fastpow unit):
     flip-flops in gates) and hierarchically (the carry-save array, mul_csa,
     counted on its own);
   * with --ice40-seeds N and nextpnr-ice40 installed: iCE40 HX8K (ct256)
-    LUTs and the best and worst max clock over N seeds, inputs registered
+    LUTs and the best and worst max clock over N seeds (fmul32 and
+    fastpow_fmul, whose best clocks the bound compares, over at least
+    --ice40-bound-seeds, 10), inputs registered
     (a wrapper adds one register per input, so that every path of the design
     runs between flip-flops), and the stage of the critical path.
 It prints markdown tables, the overheads (unit - mul24, fastpow_fmul -
@@ -33,8 +35,9 @@ HW = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
 RTL = os.path.join(HW, "rtl")
 GATES = "AND,NAND,OR,NOR,XOR,XNOR,ANDNOT,ORNOT,MUX"
 
-UNIT = ["fastpow_unit.v", "fp_unpack.v", "fastpow_log.v", "fastpow_exp2.v", "mul_csa.v"]
-FMUL = ["fp_unpack.v", "fmul_prepare.v", "fmul_align.v", "fmul_pack.v", "mul_csa.v"]
+UNIT = ["fastpow_unit.v", "fp_unpack.v", "fastpow_log.v", "fastpow_exp2.v", "mul_csa.v",
+        "valid_pipe.v"]
+FMUL = ["fp_unpack.v", "fmul_unpack.v", "fmul_align.v", "fmul_pack.v", "mul_csa.v", "valid_pipe.v"]
 # (label, top, WIDE or None, sources)
 DESIGNS = [
     ("fastpow_unit WIDE=0 (paper, 8.16)", "fastpow_unit", 0, UNIT),
@@ -182,6 +185,9 @@ def main():
     ap.add_argument("--nextpnr", default=shutil.which("nextpnr-ice40") or "")
     ap.add_argument("--ice40-seeds", type=int, default=0,
                     help="nextpnr-ice40 seeds per design (0: no iCE40 runs)")
+    ap.add_argument("--ice40-bound-seeds", type=int, default=10,
+                    help="seeds for fmul32 and fastpow_fmul, whose best clocks the bound "
+                         "compares (one seed's placement moves the clock by up to 10%%)")
     ap.add_argument("--workdir", default=os.path.join(os.getcwd(), "hw-synth"))
     ap.add_argument("--check", action="store_true", help="fail on errors, latches, bounds")
     ap.add_argument("--no-hier", action="store_true", help="skip the hierarchical runs")
@@ -223,7 +229,8 @@ def main():
                         continue
                     own = st["cells"] - sum(n for t, n in st["types"].items()
                                             if not t.startswith("$"))
-                    pieces[m.split("\\")[-1]] = own  # $paramod$<hash>\\mul_csa
+                    # $paramod$<hash>\\mul_csa, $paramod\\valid_pipe\\STAGES=...
+                    pieces[m.split("\\")[1] if m.startswith("$paramod") else m] = own
                 hier[label] = (total, csa, total - csa, pieces)
 
     def ffs(st):
@@ -286,22 +293,22 @@ def main():
     if args.ice40_seeds > 0 and not args.nextpnr:
         print("\nnextpnr-ice40 not found: no iCE40 figures (apt-get install nextpnr-ice40 fpga-icestorm)")
     elif args.ice40_seeds > 0:
-        print("\n## iCE40 HX8K (ct256), Yosys `synth_ice40` and nextpnr-ice40, inputs registered, "
-              "seeds 1..%d\n" % args.ice40_seeds)
-        print("| module | LUTs | best MHz | worst MHz | critical path ends in stage | its sink |")
-        print("|---|---|---|---|---|---|")
+        print("\n## iCE40 HX8K (ct256), Yosys `synth_ice40` and nextpnr-ice40, inputs registered\n")
+        print("| module | LUTs | seeds | best MHz | worst MHz | critical path ends in stage | its sink |")
+        print("|---|---|---|---|---|---|---|")
         best = {}
         for i, (label, top, wide, srcs) in enumerate(DESIGNS):
             t0 = time.time()
-            r = ice40(args.yosys, args.nextpnr, args.workdir, top, wide, srcs, args.ice40_seeds)
+            seeds = max(args.ice40_seeds, args.ice40_bound_seeds) if i in (3, 4) else args.ice40_seeds
+            r = ice40(args.yosys, args.nextpnr, args.workdir, top, wide, srcs, seeds)
             times[(top if wide is None else "%s_w%d" % (top, wide)) + "_ice40"] = time.time() - t0
             if isinstance(r, str):
                 errors.append(r)
                 continue
             luts, mhz, sink = r
             best[i] = max(mhz)
-            print("| %s | %d | %.2f | %.2f | %s | `%s` |" % (label, luts, max(mhz), min(mhz),
-                                                          stage_of(sink), sink))
+            print("| %s | %d | 1..%d | %.2f | %.2f | %s | `%s` |" % (
+                label, luts, len(mhz), max(mhz), min(mhz), stage_of(sink), sink))
         if 3 in best and 4 in best:
             ratio = best[4] / best[3]
             print("\nfastpow_fmul's best clock / fmul32's: %.3f (bound %.2f)" % (ratio, MERGED_CLOCK_BOUND))

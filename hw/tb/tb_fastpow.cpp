@@ -28,6 +28,8 @@
 
 #include "fastpow/fastpow.h"
 
+#include "ResultQueue.h"
+
 #include <chrono>
 #include <cinttypes>
 #include <cstdint>
@@ -55,37 +57,23 @@ uint32_t reference(uint32_t X, uint32_t S, bool Wide) {
   return fastpow_xfastpow(Wide ? 1 : 0, X, S);
 }
 
-struct Pending {
-  uint64_t Cycle;
-  uint32_t X, S, Expected;
-  bool Wide;
-};
-
-uint64_t TotalMismatches = 0, TotalProtocolErrors = 0;
-
 template <class Model> struct Harness {
   const char *Name;
   bool HasWide;
   Model M;
-  std::deque<Pending> Queue;
-  uint64_t Cycle = 0, Checked = 0, Mismatches = 0, ProtocolErrors = 0;
-  uint64_t MinLatency = ~0ull, MaxLatency = 0;
+  ResultQueue Results;
+  uint64_t Cycle = 0;
   // Output statistics of the current measurement window.
   uint64_t WinResults = 0, WinFirst = 0, WinLast = 0, WinInputs = 0, WinCycles = 0;
 
-  Harness(VerilatedContext *Ctx, const char *N, bool W) : Name(N), HasWide(W), M(Ctx) {
+  Harness(VerilatedContext *Ctx, const char *N, bool W)
+      : Name(N), HasWide(W), M(Ctx), Results(N, Latency, "x", "s") {
     M.clk = 0;
     M.rst_n = 0;
     M.in_valid = 0;
     for (int I = 0; I < 3; ++I)
       tick(false);
     M.rst_n = 1;
-  }
-
-  void protocolError(const char *What) {
-    if (ProtocolErrors++ < 10)
-      std::printf("PROTOCOL %s: cycle %" PRIu64 ": %s\n", Name, Cycle, What);
-    ++TotalProtocolErrors;
   }
 
   // One clock cycle: inputs applied, outputs observed as the consumer's
@@ -99,7 +87,8 @@ template <class Model> struct Harness {
     M.eval();
     observe();
     if (Valid)
-      Queue.push_back({Cycle, X, S, reference(X, S, Wide && HasWide), Wide && HasWide});
+      Results.expect(Cycle, X, S, reference(X, S, Wide && HasWide),
+                     Wide && HasWide ? "16.16" : "8.16");
     ++WinCycles;
     WinInputs += Valid;
     M.clk = 1;
@@ -115,47 +104,18 @@ template <class Model> struct Harness {
   }
 
   void observe() {
-    bool Due = !Queue.empty() && Queue.front().Cycle + Latency <= Cycle;
-    if (!M.out_valid) {
-      if (Due) {
-        protocolError("expected out_valid (result dropped)");
-        Queue.pop_front();
-      }
+    if (!Results.observe(Cycle, M.out_valid, M.out_result))
       return;
-    }
-    if (Queue.empty()) {
-      protocolError("out_valid without an input");
-      return;
-    }
-    Pending P = Queue.front();
-    Queue.pop_front();
-    uint64_t L = Cycle - P.Cycle;
-    MinLatency = L < MinLatency ? L : MinLatency;
-    MaxLatency = L > MaxLatency ? L : MaxLatency;
-    if (L != Latency)
-      protocolError("out_valid at the wrong cycle");
     if (!WinResults)
       WinFirst = Cycle;
     WinLast = Cycle;
     ++WinResults;
-    ++Checked;
-    uint32_t Got = M.out_result;
-    if (Got != P.Expected) {
-      if (Mismatches < 10)
-        std::printf("MISMATCH %s: %s x=0x%08" PRIX32 " s=0x%08" PRIX32 " got=0x%08" PRIX32
-                    " expected=0x%08" PRIX32 "\n",
-                    Name, P.Wide ? "16.16" : "8.16", P.X, P.S, Got, P.Expected);
-      ++Mismatches;
-      ++TotalMismatches;
-    }
   }
 
   void drain() {
     for (unsigned I = 0; I < Latency + 2; ++I)
       cycle(false, rnd(), rnd(), rnd() & 1);
-    if (!Queue.empty())
-      protocolError("results still pending after the drain");
-    Queue.clear();
+    Results.drained(Cycle);
   }
 
   void window() { WinResults = WinFirst = WinLast = WinInputs = WinCycles = 0; }
@@ -191,7 +151,13 @@ struct Runner {
     if (W) W->drain();
     if (P) P->drain();
   }
-  uint64_t checked() const { return (W ? W->Checked : 0) + (P ? P->Checked : 0); }
+  uint64_t checked() const { return (W ? W->Results.Checked : 0) + (P ? P->Results.Checked : 0); }
+  uint64_t mismatches() const {
+    return (W ? W->Results.Mismatches : 0) + (P ? P->Results.Mismatches : 0);
+  }
+  uint64_t protocolErrors() const {
+    return (W ? W->Results.ProtocolErrors : 0) + (P ? P->Results.ProtocolErrors : 0);
+  }
 };
 
 double now() {
@@ -408,25 +374,25 @@ int main(int argc, char **argv) {
                                            : 10000000ull;
   bool Latencies = true;
   auto lat = [&](auto *H) {
-    if (H && H->Checked && (H->MinLatency != Latency || H->MaxLatency != Latency))
+    if (H && !H->Results.latencyExact())
       Latencies = false;
   };
   lat(R.W);
   lat(R.P);
   uint64_t MinL = ~0ull, MaxL = 0;
-  if (R.W) MinL = std::min(MinL, R.W->MinLatency), MaxL = std::max(MaxL, R.W->MaxLatency);
-  if (R.P) MinL = std::min(MinL, R.P->MinLatency), MaxL = std::max(MaxL, R.P->MaxLatency);
+  if (R.W) MinL = std::min(MinL, R.W->Results.MinLatency), MaxL = std::max(MaxL, R.W->Results.MaxLatency);
+  if (R.P) MinL = std::min(MinL, R.P->Results.MinLatency), MaxL = std::max(MaxL, R.P->Results.MaxLatency);
   double Tput = std::min(TputW, TputP);
   std::printf("latency_cycles=%" PRIu64 " (min %" PRIu64 ", max %" PRIu64 ") throughput=%.3f"
               " bubbles: in_valid_rate=%.3f out_rate=%.3f out_valid_follows_in_valid=%s\n",
               MaxL, MinL, MaxL, Tput, BubCycles ? double(BubIn) / BubCycles : 0.0,
               BubCycles ? double(BubOut) / BubCycles : 0.0,
-              TotalProtocolErrors ? "no" : "yes");
+              R.protocolErrors() ? "no" : "yes");
   std::printf("checked=%" PRIu64 " (submitted %" PRIu64 ", promised >= %" PRIu64
               ") mismatches=%" PRIu64 " protocol_errors=%" PRIu64 " time=%.1f s rate=%.2f M results/s\n",
-              Checked, R.Submitted, Promised, TotalMismatches, TotalProtocolErrors, Dt,
+              Checked, R.Submitted, Promised, R.mismatches(), R.protocolErrors(), Dt,
               Checked / Dt / 1e6);
-  bool Ok = !TotalMismatches && !TotalProtocolErrors && Latencies && Tput == 1.0 &&
+  bool Ok = !R.mismatches() && !R.protocolErrors() && Latencies && Tput == 1.0 &&
             BubOut == BubIn && Checked == R.Submitted;
   if (ModelSel == "both" || FullIndex >= 0) // A model left out of --full promises less.
     Ok = Ok && Checked >= Promised;

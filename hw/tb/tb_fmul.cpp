@@ -29,13 +29,14 @@
 
 #include "fastpow/fastpow.h"
 
+#include "ResultQueue.h"
+
 #include <chrono>
 #include <cinttypes>
 #include <cstdint>
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
-#include <deque>
 #include <vector>
 
 namespace {
@@ -66,23 +67,16 @@ uint32_t multiplyRef(uint32_t A, uint32_t B) {
 
 uint32_t fastpowRef(uint32_t A, uint32_t B) { return fastpow_bits(A, B & 0x00FFFFFFu); }
 
-struct Pending {
-  uint64_t Cycle;
-  uint32_t A, B, Expected;
-  bool Op;
-};
+const char *const MultiplyKind = "multiply";
+const char *const FastpowKind = "fastpow";
 
-uint64_t TotalMismatches = 0, TotalProtocolErrors = 0;
-
-// One model and its queue of expected results.
+// One model and its expected results.
 template <class Model, bool HasOp> struct Pipe {
-  const char *Name;
   Model M;
-  std::deque<Pending> Queue;
-  uint64_t Cycle = 0, Checked = 0, Mismatches = 0, ProtocolErrors = 0;
-  uint64_t MinLatency = ~0ull, MaxLatency = 0, CheckedOp[2] = {0, 0};
+  ResultQueue Results;
+  uint64_t Cycle = 0, CheckedOp[2] = {0, 0};
 
-  Pipe(VerilatedContext *Ctx, const char *N) : Name(N), M(Ctx) {
+  Pipe(VerilatedContext *Ctx, const char *Name) : M(Ctx), Results(Name, Latency, "a", "b") {
     M.clk = 0;
     M.rst_n = 0;
     M.in_valid = 0;
@@ -95,12 +89,6 @@ template <class Model, bool HasOp> struct Pipe {
     M.rst_n = 1;
   }
 
-  void protocolError(const char *What) {
-    if (ProtocolErrors++ < 10)
-      std::printf("PROTOCOL %s: cycle %" PRIu64 ": %s\n", Name, Cycle, What);
-    ++TotalProtocolErrors;
-  }
-
   // One clock cycle: inputs applied, the outputs observed as a consumer's
   // register captures them on this rising edge, then the edge.
   void cycle(bool Valid, bool Op, uint32_t A, uint32_t B, uint32_t Expected) {
@@ -111,45 +99,13 @@ template <class Model, bool HasOp> struct Pipe {
     M.in_b = B;
     M.clk = 0;
     M.eval();
-    observe();
+    if (Results.observe(Cycle, M.out_valid, M.out_result))
+      ++CheckedOp[Results.LastKind == FastpowKind];
     if (Valid)
-      Queue.push_back({Cycle, A, B, Expected, Op});
+      Results.expect(Cycle, A, B, Expected, Op ? FastpowKind : MultiplyKind);
     M.clk = 1;
     M.eval();
     ++Cycle;
-  }
-
-  void observe() {
-    bool Due = !Queue.empty() && Queue.front().Cycle + Latency <= Cycle;
-    if (!M.out_valid) {
-      if (Due) {
-        protocolError("expected out_valid (result dropped)");
-        Queue.pop_front();
-      }
-      return;
-    }
-    if (Queue.empty()) {
-      protocolError("out_valid without an input");
-      return;
-    }
-    Pending P = Queue.front();
-    Queue.pop_front();
-    uint64_t L = Cycle - P.Cycle;
-    MinLatency = L < MinLatency ? L : MinLatency;
-    MaxLatency = L > MaxLatency ? L : MaxLatency;
-    if (L != Latency)
-      protocolError("out_valid at the wrong cycle");
-    ++Checked;
-    ++CheckedOp[P.Op];
-    uint32_t Got = M.out_result;
-    if (Got != P.Expected) {
-      if (Mismatches < 10)
-        std::printf("MISMATCH %s: %s a=0x%08" PRIX32 " b=0x%08" PRIX32 " got=0x%08" PRIX32
-                    " expected=0x%08" PRIX32 "\n",
-                    Name, P.Op ? "fastpow" : "multiply", P.A, P.B, Got, P.Expected);
-      ++Mismatches;
-      ++TotalMismatches;
-    }
   }
 };
 
@@ -174,13 +130,14 @@ struct Bench {
   void drain() {
     for (unsigned I = 0; I < Latency + 2; ++I)
       bubble();
-    if (!Merged.Queue.empty() || !Plain.Queue.empty()) {
-      Merged.protocolError("results still pending after the drain");
-      Merged.Queue.clear();
-      Plain.Queue.clear();
-    }
+    Merged.Results.drained(Merged.Cycle);
+    Plain.Results.drained(Plain.Cycle);
   }
-  uint64_t checked() const { return Merged.Checked + Plain.Checked; }
+  uint64_t checked() const { return Merged.Results.Checked + Plain.Results.Checked; }
+  uint64_t mismatches() const { return Merged.Results.Mismatches + Plain.Results.Mismatches; }
+  uint64_t protocolErrors() const {
+    return Merged.Results.ProtocolErrors + Plain.Results.ProtocolErrors;
+  }
 };
 
 double now() {
@@ -373,20 +330,20 @@ int main(int argc, char **argv) {
   double Dt = now() - T0;
 
   uint64_t Checked = B->checked();
-  bool Latencies = B->Merged.MinLatency == Latency && B->Merged.MaxLatency == Latency &&
-                   B->Plain.MinLatency == Latency && B->Plain.MaxLatency == Latency;
+  const ResultQueue &MR = B->Merged.Results, &PR = B->Plain.Results;
+  bool Latencies = MR.Checked && PR.Checked && MR.latencyExact() && PR.latencyExact();
   std::printf("latency_cycles=%" PRIu64 " (min %" PRIu64 ", max %" PRIu64
               ") both modes; interleaved inputs=%" PRIu64 " mode switches=%" PRIu64 "\n",
-              B->Merged.MaxLatency, std::min(B->Merged.MinLatency, B->Plain.MinLatency),
-              std::max(B->Merged.MaxLatency, B->Plain.MaxLatency), Inputs, Switches);
+              MR.MaxLatency, std::min(MR.MinLatency, PR.MinLatency),
+              std::max(MR.MaxLatency, PR.MaxLatency), Inputs, Switches);
   std::printf("fastpow_fmul: multiply %" PRIu64 " fastpow %" PRIu64 "; fmul32: %" PRIu64 "\n",
-              B->Merged.CheckedOp[0], B->Merged.CheckedOp[1], B->Plain.Checked);
+              B->Merged.CheckedOp[0], B->Merged.CheckedOp[1], PR.Checked);
   std::printf("checked=%" PRIu64 " (submitted %" PRIu64 ", promised >= %" PRIu64
               ") mismatches=%" PRIu64 " protocol_errors=%" PRIu64
               " time=%.1f s rate=%.2f M results/s\n",
-              Checked, B->Submitted, Promised, TotalMismatches, TotalProtocolErrors, Dt,
+              Checked, B->Submitted, Promised, B->mismatches(), B->protocolErrors(), Dt,
               Checked / Dt / 1e6);
-  bool Ok = !TotalMismatches && !TotalProtocolErrors && Latencies && Checked == B->Submitted &&
+  bool Ok = !B->mismatches() && !B->protocolErrors() && Latencies && Checked == B->Submitted &&
             Checked >= Promised && B->Merged.CheckedOp[0] && B->Merged.CheckedOp[1];
   std::printf("%s\n", Ok ? "PASS" : "FAIL");
   delete B;

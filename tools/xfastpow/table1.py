@@ -162,7 +162,11 @@ def main():
     ap.add_argument("--cpus", default=CPUS)
     ap.add_argument("runs", nargs="+", metavar="NAME=BINARY=RUNNER")
     args = ap.parse_args()
-    cpus = args.cpus.split(",")
+    cpus, unmodelled = [], []
+    for c in args.cpus.split(","):  # (LLVM 19 has no SpacemiT X60 model)
+        probe = subprocess.run([args.mca, "-mtriple=riscv64", "-mcpu=" + c, "-mattr=" + ATTRS],
+                               input="add a0, a0, a1\n", capture_output=True, text=True)
+        (cpus if probe.returncode == 0 else unmodelled).append(c)
     errors, rows = [], []
     lat = {c: (latency(args.mca, c, "fmul.s fa0, fa1, fa2"), latency(args.mca, c, "mul a0, a1, a2"))
            for c in cpus}
@@ -220,6 +224,8 @@ def main():
                 row[1]["instructions"], row[1]["cycles"][c],
                 row[2]["instructions"], row[2]["cycles"][c], row[3]["instructions"],
                 row[3]["cycles"][c], row[2]["cycles"][c] / row[3]["cycles"][c]))
+    for c in unmodelled:
+        print("\nThis llvm-mca has no scheduling model for %s: left out." % c)
     for e in errors:
         print("ERROR: " + e)
     if args.check and errors:
