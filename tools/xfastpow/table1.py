@@ -31,7 +31,9 @@ import re
 import shlex
 import subprocess
 import sys
-import tempfile
+
+sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), ".."))
+from qemu_log import executed_trace  # noqa: E402
 
 CPUS = "sifive-u74,sifive-p670,spacemit-x60"
 ATTRS = "+m,+a,+f,+d,+c"
@@ -51,33 +53,9 @@ def symbols(nm, binary):
 
 
 def trace(runner, binary):
-    """The program's output and the executed instructions, in order, as
-    (address, instruction word) pairs."""
-    with tempfile.TemporaryDirectory() as tmp:
-        log = os.path.join(tmp, "qemu.log")
-        cmd = shlex.split(runner)
-        run = subprocess.run([cmd[0], "-d", "in_asm,exec,nochain", "-D", log] + cmd[1:] + [binary],
-                             capture_output=True, text=True, timeout=600)
-        blocks, executed, current = {}, [], None
-        with open(log, errors="replace") as f:
-            for line in f:
-                if line.startswith("IN:"):
-                    current = None
-                    continue
-                m = re.match(r"^0x([0-9a-f]+):\s+([0-9a-f]{4,8})\s", line)
-                if m:
-                    pc = int(m.group(1), 16)
-                    if current is None:
-                        current = pc
-                        blocks[pc] = []
-                    blocks[current].append((pc, int(m.group(2), 16)))
-                    continue
-                if line.startswith("Trace "):
-                    current = None
-                    m = re.search(r"\[[0-9a-f]+/([0-9a-f]+)/", line)
-                    if m:
-                        executed.append(blocks.get(int(m.group(1), 16), []))
-    return run.returncode, run.stdout + run.stderr, executed
+    """The program's exit status and output, and the executed blocks."""
+    run, executed = executed_trace(shlex.split(runner) + [binary], check=False, timeout=600)
+    return run.returncode, run.stdout + run.stderr, [insns for _, insns in executed]
 
 
 def regions(executed, begin, end):
@@ -105,7 +83,7 @@ def regions(executed, begin, end):
                     break
                 skip_to = None
             inside.append(word)
-            if word & 0x7F == CUSTOM0 and word & 3 == 3:
+            if word is not None and word & 0x7F == CUSTOM0 and word & 3 == 3:
                 skip_to = pc + 4  # the handler runs next; resume after it
                 break
     return out
