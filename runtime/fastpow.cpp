@@ -19,6 +19,13 @@
 
 using namespace fastpow;
 
+namespace {
+uint32_t polyBits(const PolyRung &Rung, float X, float S) {
+  ScalarOps O;
+  return fastpowPolyBits(O, bitsOf(X), S, Rung);
+}
+} // namespace
+
 extern "C" {
 
 uint32_t fastpow_xfastpow(uint32_t Funct3, uint32_t Rs1, uint32_t Rs2) {
@@ -136,6 +143,11 @@ double fastpow_f64(double Base, double S) {
                                          uint32_t(Bits));
   return fastpow_f64_fixed(Base, Fixed);
 }
+
+float fastpowf_poly3(float X, float S) { return floatOf(polyBits(Poly3Rung, X, S)); }
+float fastpowf_poly4(float X, float S) { return floatOf(polyBits(Poly4Rung, X, S)); }
+float fastpowf_poly5(float X, float S) { return floatOf(polyBits(Poly5Rung, X, S)); }
+float fastpowf_poly6(float X, float S) { return floatOf(polyBits(Poly6Rung, X, S)); }
 
 float fastpowf_total(float X, float S) {
   ScalarOps O;

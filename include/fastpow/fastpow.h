@@ -24,6 +24,25 @@ extern "C" {
 #define FASTPOW_DISABLE
 #endif
 
+/* The float entry points a loop would call have vector variants in the
+ * runtime (runtime/vector_abi_*.cpp: the x86-64 vector function ABI's SSE2,
+ * AVX, AVX2 and AVX-512 ones, AArch64's Advanced SIMD ones, unmasked and
+ * masked, each lane the scalar function's bits). GCC calls them from the
+ * loops it vectorizes (-O3, or -O2 -ftree-vectorize; -fopenmp-simd is not
+ * needed): `simd` names the variants, `const` says the functions read no
+ * memory and set no errno. Other compilers see `const` alone (clang's
+ * vectorizer does not use declared variants yet; its plugin inlines the
+ * sequence instead). The runtime's own sources define FASTPOW_RUNTIME_BUILD,
+ * so that GCC does not make variants of its own from them. */
+#if defined(__GNUC__) && !defined(__clang__) && (defined(__x86_64__) || defined(__aarch64__)) && \
+    !defined(FASTPOW_RUNTIME_BUILD)
+#define FASTPOW_VECTOR __attribute__((simd, const))
+#elif defined(__GNUC__)
+#define FASTPOW_VECTOR __attribute__((const))
+#else
+#define FASTPOW_VECTOR
+#endif
+
 /* Largest value of the 8.16 exponent register (255 + 65535/65536). */
 #define FASTPOW_FIXED_MAX 0x00FFFFFFu
 
@@ -39,7 +58,7 @@ int fastpow_exponent_in_range(float s);
 float fastpow_fixed(float base, uint32_t s_fixed);
 
 /* fastpow_fixed(base, fastpow_exponent_to_fixed(s)). */
-float fastpowf(float base, float s);
+FASTPOW_VECTOR float fastpowf(float base, float s);
 
 /* The same functions on raw IEEE bits, for exhaustive tests. */
 uint32_t fastpow_bits(uint32_t base_bits, uint32_t s_fixed);
@@ -55,7 +74,7 @@ float fastpowf_wide(float base, float s);
  * [0, 1] and s in [0, 65536), where the bound holds (it computes any s >= 0):
  * no exponent register. */
 uint32_t fastpow_fmul_bits(uint32_t base_bits, float s);
-float fastpowf_fmul(float base, float s);
+FASTPOW_VECTOR float fastpowf_fmul(float base, float s);
 
 /* The accuracy ladder (fastpow/Rungs.h has the table): rungs 0 to
  * fastpow_rung_count() - 1, from the paper's datapath to polynomials. Each
@@ -82,7 +101,13 @@ double fastpow_f64(double base, double s);
 /* Every float x and s: IEEE special cases exactly as C's powf, the
  * approximation (the fmul core's segments on the signed log) elsewhere:
  * within 0.0197 on [0, 1], 2^(0.0236 |s|) * 1.0171 - 1 relative outside. */
-float fastpowf_total(float x, float s);
+FASTPOW_VECTOR float fastpowf_total(float x, float s);
+
+/* The polynomial rungs by name: fastpowf_rung(fastpow_rung_find("polyN"), ...). */
+FASTPOW_VECTOR float fastpowf_poly3(float base, float s);
+FASTPOW_VECTOR float fastpowf_poly4(float base, float s);
+FASTPOW_VECTOR float fastpowf_poly5(float base, float s);
+FASTPOW_VECTOR float fastpowf_poly6(float base, float s);
 
 /* x^n by the multiply chain the pass emits for small integer exponents
  * (n >= 1; n = 0 gives 1). */

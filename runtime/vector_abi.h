@@ -1,0 +1,69 @@
+//===- runtime/vector_abi.h - The vector-function ABI variants' bodies -----===//
+//
+// Each float entry point of fastpow.h that a loop would call, on Lanes lanes:
+// Datapath.h over VectorOps, so each lane gets the scalar entry point's bits.
+// Included by one file per instruction set (vector_abi_<isa>.cpp), each
+// compiled for that ISA alone, which defines the mangled names a vectorizer
+// calls (_ZGV<isa><mask><lanes>vv_<name>, the x86 and AArch64 vector
+// function ABIs) with FASTPOW_VECTOR_VARIANTS below.
+//
+//===----------------------------------------------------------------------===//
+
+#ifndef FASTPOW_RUNTIME_VECTOR_ABI_H
+#define FASTPOW_RUNTIME_VECTOR_ABI_H
+
+#include "fastpow/Datapath.h"
+#include "fastpow/VectorOps.h"
+
+namespace fastpow {
+namespace vabi {
+
+template <unsigned Lanes> struct Bodies {
+  using Ops = VectorOps<Lanes>;
+  using Real = typename Ops::Real;
+  using Word = typename Ops::Word;
+
+  static Real fmul(Real X, Real S) {
+    Ops O;
+    return O.bitsToReal(fastpowFmulBits(O, O.realToBits(X), S));
+  }
+  static Real paper(Real X, Real S) { // fastpowf: s to 8.16, the paper's datapath
+    Ops O;
+    return O.bitsToReal(fastpowBits(O, O.realToBits(X), exponentToFixed(O, O.realToBits(S))));
+  }
+  static Real total(Real X, Real S) {
+    Ops O;
+    return O.bitsToReal(fastpowTotalBits(O, O.realToBits(X), O.realToBits(S)));
+  }
+  template <const PolyRung &Rung> static Real poly(Real X, Real S) {
+    Ops O;
+    return O.bitsToReal(fastpowPolyBits(O, O.realToBits(X), S, Rung));
+  }
+};
+
+} // namespace vabi
+} // namespace fastpow
+
+/// The unmasked and masked variants of every entry point for one ISA letter
+/// and lane count, \p ATTR on each (AArch64: the vector PCS) and \p MASK the
+/// masked variants' last parameter (ignored: every lane is computed, and the
+/// functions have no side effects).
+#define FASTPOW_VECTOR_VARIANT(ISA, LANES, ATTR, MASK, NAME, BODY)                          \
+  extern "C" ATTR fastpow::vabi::Bodies<LANES>::Real _ZGV##ISA##N##LANES##vv_##NAME(         \
+      fastpow::vabi::Bodies<LANES>::Real X, fastpow::vabi::Bodies<LANES>::Real S) {          \
+    return fastpow::vabi::Bodies<LANES>::BODY(X, S);                                         \
+  }                                                                                          \
+  extern "C" ATTR fastpow::vabi::Bodies<LANES>::Real _ZGV##ISA##M##LANES##vv_##NAME(         \
+      fastpow::vabi::Bodies<LANES>::Real X, fastpow::vabi::Bodies<LANES>::Real S, MASK) {    \
+    return fastpow::vabi::Bodies<LANES>::BODY(X, S);                                         \
+  }
+#define FASTPOW_VECTOR_VARIANTS(ISA, LANES, ATTR, MASK)                                       \
+  FASTPOW_VECTOR_VARIANT(ISA, LANES, ATTR, MASK, fastpowf_fmul, fmul)                       \
+  FASTPOW_VECTOR_VARIANT(ISA, LANES, ATTR, MASK, fastpowf, paper)                           \
+  FASTPOW_VECTOR_VARIANT(ISA, LANES, ATTR, MASK, fastpowf_total, total)                     \
+  FASTPOW_VECTOR_VARIANT(ISA, LANES, ATTR, MASK, fastpowf_poly3, poly<fastpow::Poly3Rung>)  \
+  FASTPOW_VECTOR_VARIANT(ISA, LANES, ATTR, MASK, fastpowf_poly4, poly<fastpow::Poly4Rung>)  \
+  FASTPOW_VECTOR_VARIANT(ISA, LANES, ATTR, MASK, fastpowf_poly5, poly<fastpow::Poly5Rung>)  \
+  FASTPOW_VECTOR_VARIANT(ISA, LANES, ATTR, MASK, fastpowf_poly6, poly<fastpow::Poly6Rung>)
+
+#endif // FASTPOW_RUNTIME_VECTOR_ABI_H

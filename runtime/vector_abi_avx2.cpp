@@ -1,0 +1,11 @@
+//===- runtime/vector_abi_avx2.cpp - x86 'd' vector variants (8 lanes) -----===//
+//
+// Compiled with -mavx2 alone (runtime/CMakeLists.txt): the x86 vector function
+// ABI's ISA 'd', which GCC calls from loops it vectorizes for that ISA.
+// The masked variants' mask is a vector like the arguments (a lane is active when nonzero).
+//
+//===----------------------------------------------------------------------===//
+
+#include "vector_abi.h"
+
+FASTPOW_VECTOR_VARIANTS(d, 8, , fastpow::vabi::Bodies<8>::Real)
