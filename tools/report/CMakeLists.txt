@@ -61,6 +61,34 @@ foreach(set ${flagsets})
     FLAGS ${flags_${set}} -I${dir} DEPENDS ${dir}/Peers.h)
   list(APPEND objs ${obj})
 endforeach()
+# The C++ peers, each where its package is installed (the report says which
+# are missing); Highway at the static target the flags give.
+find_path(FASTPOW_XSIMD_INCLUDE xsimd/xsimd.hpp)
+find_path(FASTPOW_EIGEN_INCLUDE Eigen/Core PATH_SUFFIXES eigen3)
+find_path(FASTPOW_OIIO_INCLUDE OpenImageIO/fmath.h)
+find_path(FASTPOW_HWY_INCLUDE hwy/contrib/math/math-inl.h)
+set(cxx_peers_flags -std=c++17 -DHWY_COMPILE_ONLY_STATIC=1)
+set(cxx_peers_defs)
+set(cxx_peers_rows_XSIMD xsimd)
+set(cxx_peers_rows_EIGEN eigen)
+set(cxx_peers_rows_OIIO oiio_fast_pow_pos oiio_fast_safe_pow)
+set(cxx_peers_rows_HWY hwy)
+set(cxx_peers_rows)
+foreach(lib XSIMD EIGEN OIIO HWY)
+  if(FASTPOW_${lib}_INCLUDE)
+    list(APPEND cxx_peers_flags -DFASTPOW_HAVE_${lib} -I${FASTPOW_${lib}_INCLUDE})
+    list(APPEND cxx_peers_defs FASTPOW_HAVE_${lib})
+    list(APPEND cxx_peers_rows ${cxx_peers_rows_${lib}})
+  else()
+    message(STATUS "Fastpow report: ${lib} not found: its rows are left out")
+  endif()
+endforeach()
+foreach(set ${flagsets})
+  set(obj ${out}/cxx_peers_${set}.o)
+  fastpow_compile_kernel(OUTPUT ${obj} SOURCE ${dir}/peer_kernels_cxx.cpp PREFIX cxxpeers_${set}
+    FLAGS ${flags_${set}} ${cxx_peers_flags})
+  list(APPEND objs ${obj})
+endforeach()
 foreach(set O3 native)
   set(obj ${out}/libmvec_${set}.o)
   fastpow_compile_kernel(OUTPUT ${obj} SOURCE ${dir}/peer_kernels.c PREFIX libmvec_${set}
@@ -74,18 +102,24 @@ add_library(fastpow_report_sleef OBJECT sleef_kernels.c)
 target_compile_options(fastpow_report_sleef PRIVATE -O3)
 target_include_directories(fastpow_report_sleef PRIVATE ${FASTPOW_SLEEF_INCLUDE})
 
-add_executable(fastpow-report Report.cpp ${objs} $<TARGET_OBJECTS:fastpow_report_sleef>)
+add_library(fastpow_report_runtime_simd OBJECT runtime_simd_kernels.c)
+target_compile_options(fastpow_report_runtime_simd PRIVATE -O3) # (no -m flags, as SLEEF's)
+target_link_libraries(fastpow_report_runtime_simd PRIVATE fastpow_runtime)
+
+add_executable(fastpow-report Report.cpp ${objs} $<TARGET_OBJECTS:fastpow_report_sleef>
+               $<TARGET_OBJECTS:fastpow_report_runtime_simd>)
 target_include_directories(fastpow-report PRIVATE ${dir} ${out} ${FASTPOW_JSON_INCLUDE}
                            ${LLVM_INCLUDE_DIRS})
-target_compile_definitions(fastpow-report PRIVATE
+target_compile_definitions(fastpow-report PRIVATE ${cxx_peers_defs}
   FASTPOW_PLOT_SCRIPT="${dir}/plot.py" FASTPOW_PYTHON="${FASTPOW_PYTHON}")
 llvm_config(fastpow-report USE_SHARED support)
 target_link_libraries(fastpow-report PRIVATE fastpow_runtime ${FASTPOW_SLEEF_LIBRARY} mvec m
-                      Threads::Threads)
+                      Threads::Threads stdc++)
 
 if(FASTPOW_BUILD_TESTS)
+  string(REPLACE ";" "," expect "${cxx_peers_rows}")
   add_test(NAME report-quick
-    COMMAND sh -c "$<TARGET_FILE:fastpow-report> --quick --out ${out}/quick > /dev/null && ${FASTPOW_PYTHON} ${dir}/check_report.py ${out}/quick")
+    COMMAND sh -c "$<TARGET_FILE:fastpow-report> --quick --out ${out}/quick > /dev/null && ${FASTPOW_PYTHON} ${dir}/check_report.py ${out}/quick --expect '${expect}'")
   # A scene restricts every metric to its exponents and bases; a bad one is
   # an error naming the line.
   add_test(NAME report-scene

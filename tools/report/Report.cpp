@@ -9,6 +9,7 @@
 //===----------------------------------------------------------------------===//
 
 #include "StiffSuite.h"
+#include "runtime_simd_kernels.h"
 #include "sleef_kernels.h"
 
 #include "fastpow/Rungs.h"
@@ -66,6 +67,17 @@ void peers_native_prepare_table512(float);
 void peers_novec_prepare_table512(float);
 void libmvec_O3_loop_powf(const float *, float, float *, int);
 void libmvec_native_loop_powf(const float *, float, float *, int);
+// peer_kernels_cxx.cpp: the C++ peers, where their packages are installed.
+#define DECLARE_CXX_PEER_SET(set, p)                                           \
+  void cxxpeers_##set##_loop_##p(const float *, float, float *, int);          \
+  float cxxpeers_##set##_chain_##p(float, float, int);
+#define DECLARE_CXX_PEER(p)                                                    \
+  DECLARE_CXX_PEER_SET(O3, p) DECLARE_CXX_PEER_SET(native, p) DECLARE_CXX_PEER_SET(novec, p)
+DECLARE_CXX_PEER(xsimd)
+DECLARE_CXX_PEER(eigen)
+DECLARE_CXX_PEER(oiio_fast_pow_pos)
+DECLARE_CXX_PEER(oiio_fast_safe_pow)
+DECLARE_CXX_PEER(hwy)
 }
 
 namespace {
@@ -150,6 +162,9 @@ std::string vectorWidth() {
   return std::string(E.isa) + " (" + std::to_string(E.lanes) + " float lanes)";
 }
 
+/// The peers whose packages this build did not find (said in report.md).
+std::vector<std::string> MissingPeers;
+
 std::vector<Method> methods() {
   std::vector<Method> Ms;
 #define FASTPOW_RUNG(r)                                                        \
@@ -202,6 +217,41 @@ std::vector<Method> methods() {
   PEER(schlick, "Schlick's rational t / (n - n t + t) (1994)", 256);
   PEER(squaring4, "(1 - s (1 - x) / 16)^16, repeated squaring", 256);
   PEER(squaring8, "(1 - s (1 - x) / 256)^256, repeated squaring", 256);
+  // The runtime's vector variant as a GCC-vectorized loop calls it.
+  const runtime_simd_entry Simd = runtime_simd_select(WidestISA.c_str());
+  Peer("runtime_simd",
+       ("this runtime's fastpowf_fmul through its vector-function ABI variant, at " +
+        std::string(Simd.isa) + " (" + std::to_string(Simd.lanes) +
+        " lanes; what a GCC loop calls); scalar columns the scalar entry point")
+           .c_str(),
+       Simd.loop, Simd.loop, Simd.scalar_loop, Simd.chain, 65536);
+#define CXX_PEER(p, note, limit)                                               \
+  Peer(#p, note, cxxpeers_O3_loop_##p, cxxpeers_native_loop_##p, cxxpeers_novec_loop_##p, \
+       cxxpeers_novec_chain_##p, limit)
+#ifdef FASTPOW_HAVE_XSIMD
+  CXX_PEER(xsimd, "xsimd::pow on xsimd::batch<float> (libxsimd-dev 8)", Any);
+#else
+  MissingPeers.push_back("xsimd (libxsimd-dev)");
+#endif
+#ifdef FASTPOW_HAVE_EIGEN
+  CXX_PEER(eigen, "Eigen's array pow, ArrayXf::pow(s) (libeigen3-dev 3.4)", Any);
+#else
+  MissingPeers.push_back("eigen (libeigen3-dev)");
+#endif
+#ifdef FASTPOW_HAVE_OIIO
+  CXX_PEER(oiio_fast_pow_pos, "OpenImageIO's fast_pow_pos, fast_exp2(y * fast_log2(x)) "
+                              "(OpenImageIO/fmath.h, 2.4)", Any);
+  CXX_PEER(oiio_fast_safe_pow, "OpenImageIO's fast_safe_pow: special cases, then the same "
+                               "(OpenImageIO/fmath.h, 2.4)", Any);
+#else
+  MissingPeers.push_back("oiio_fast_pow_pos and oiio_fast_safe_pow (libopenimageio-dev)");
+#endif
+#ifdef FASTPOW_HAVE_HWY
+  CXX_PEER(hwy, "Highway's Exp(d, Mul(Log(d, x), s)), hwy/contrib/math (libhwy-dev 1.0), "
+                "at the static target of each column's flags", Any);
+#else
+  MissingPeers.push_back("hwy (libhwy-dev)");
+#endif
   Method *Table = PEER(table512, "512-entry table, linear interpolation (the paper's "
                                  "comparison; built per exponent, untimed)",
                        256);
@@ -684,6 +734,12 @@ int main(int argc, char **argv) {
         Md << "| " << M.Name << " | " << fmt("%.3g", Rungs[M.Rung].MaxAbsError) << " | "
            << fmt("%.7f", M.Search.Err) << " | " << fmt("%.6g", M.Search.S) << " | "
            << fmt("%.7g", M.Search.X) << " | " << fmt("%.6f", M.PaperGrid) << " |\n";
+  }
+  if (!MissingPeers.empty()) {
+    Md << "\nLeft out, their packages not installed when this report was built:";
+    for (size_t I = 0; I < MissingPeers.size(); ++I)
+      Md << (I ? ", " : " ") << MissingPeers[I];
+    Md << ".\n";
   }
   Md << "\n## Stiff and extreme cases\n\n";
   for (const Method &M : Ms) {

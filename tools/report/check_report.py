@@ -3,7 +3,8 @@
 the report, passes the whole stiff and extreme suite, makes every exact case
 exact, stays within its own bound, every method is timed at equal facts
 (the front is drawn there), the main peers (SLEEF's two at this CPU's own
-width among them) are there, and the plots exist."""
+width among them, the runtime's vector variant with the fmul rung's errors,
+and the C++ peers --expect names) are there, and the plots exist."""
 import argparse
 import json
 import os
@@ -14,6 +15,7 @@ def main():
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument("out")
     ap.add_argument("--isa", help="the vector ISA the header must name")
+    ap.add_argument("--expect", default="", help="more peers that must be there (comma-separated)")
     args = ap.parse_args()
     out = args.out
     with open(os.path.join(out, "report.json")) as f:
@@ -38,9 +40,19 @@ def main():
     if report.get("time_key") != "vec_facts" or not report.get("pareto_front"):
         problems.append("the Pareto front is not drawn at equal facts")
     names = {m["name"] for m in report["methods"]}
-    for peer in ("sleef_u10", "sleef_fast_u3500", "libmvec", "powf"):
+    for peer in ["sleef_u10", "sleef_fast_u3500", "libmvec", "powf", "runtime_simd"] + \
+            [e for e in args.expect.split(",") if e]:
         if peer not in names:
             problems.append(f"peer {peer} missing")
+    # The runtime's vector variant computes the fmul rung's bits: its errors
+    # and stiff suite are the rung's.
+    by_name = {m["name"]: m for m in report["methods"]}
+    simd, fmul = by_name.get("runtime_simd"), by_name.get("fmul")
+    if simd and fmul and (simd["max_abs"] != fmul["max_abs"] or simd["rms"] != fmul["rms"] or
+                          simd["stiff_passed"] != simd["stiff_total"]):
+        problems.append(f"runtime_simd: max abs {simd['max_abs']}, rms {simd['rms']}, stiff "
+                        f"{simd['stiff_passed']}/{simd['stiff_total']}: not the fmul rung's "
+                        f"{fmul['max_abs']}, {fmul['rms']}")
     if not report.get("vector_isa"):
         problems.append("the header does not name the vector ISA")
     elif args.isa and report["vector_isa"] != args.isa:
