@@ -36,3 +36,14 @@ for build in "$work/build" "$work/legacy"; do
   fi
 done
 echo "install example: both projects recompile when the plugin changes"
+
+# A GCC project (no plugin): its loops call the installed runtime's vector
+# variants, which give the scalar reference's bits.
+if command -v gcc > /dev/null; then
+  cmake -S "$src/test/install/gcc" -B "$work/gcc" -G Ninja -DCMAKE_PREFIX_PATH="$work/prefix" \
+    -DCMAKE_C_COMPILER=gcc > "$work.gcc.configure.log" 2>&1 || { cat "$work.gcc.configure.log"; exit 1; }
+  cmake --build "$work/gcc" -v > "$work.gcc.build.log" 2>&1 || { cat "$work.gcc.build.log"; exit 1; }
+  nm $(find "$work/gcc" -name 'loops.c.o') | grep -q ' U _ZGV.N[0-9]*vv_fastpowf_fmul' ||
+    { echo "the GCC project's loops call no vector variant"; exit 1; }
+  "$work/gcc/gcc_vector"
+fi
