@@ -1,5 +1,6 @@
 find_package(GTest REQUIRED)
-add_executable(fastpow_runtime_tests RuntimeTest.cpp VariantsTest.cpp LadderTest.cpp PeersTest.cpp XFastpowTest.cpp)
+add_executable(fastpow_runtime_tests RuntimeTest.cpp VariantsTest.cpp LadderTest.cpp PeersTest.cpp
+               XFastpowTest.cpp VectorAbiTest.cpp)
 target_include_directories(fastpow_runtime_tests PRIVATE ${CMAKE_SOURCE_DIR}/tools/report)
 target_link_libraries(fastpow_runtime_tests PRIVATE fastpow_runtime GTest::gtest_main Threads::Threads)
 if(FASTPOW_SANITIZE)

@@ -45,3 +45,26 @@ target_link_libraries(fastpow_bench PRIVATE fastpow_runtime benchmark::benchmark
 if(FASTPOW_BENCH_V3)
   target_compile_definitions(fastpow_bench PRIVATE FASTPOW_BENCH_V3=1)
 endif()
+
+# A GCC user's loop (gcc_rows.c, compiled by GCC 12 -O3 -fopenmp-simd at
+# x86-64-v3 and native): glibc's powf against the runtime's vector variant,
+# timed in one run by fastpow_gcc_bench (docs/PERFORMANCE.md).
+find_program(FASTPOW_BENCH_GCC NAMES gcc-12 gcc)
+if(FASTPOW_BENCH_V3 AND FASTPOW_BENCH_GCC)
+  set(gcc_objs)
+  foreach(set v3 native)
+    set(march -march=x86-64-v3)
+    if(set STREQUAL "native")
+      set(march -march=native)
+    endif()
+    set(obj ${CMAKE_CURRENT_BINARY_DIR}/gcc_rows_${set}.o)
+    add_custom_command(OUTPUT ${obj}
+      COMMAND ${FASTPOW_BENCH_GCC} -O3 -fopenmp-simd ${march} -I${CMAKE_SOURCE_DIR}/include
+              "-DKERNEL(n)=gcc_${set}_\#\#n" -c ${CMAKE_CURRENT_SOURCE_DIR}/gcc_rows.c -o ${obj}
+      DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/gcc_rows.c ${CMAKE_SOURCE_DIR}/include/fastpow/fastpow.h
+      COMMENT "Compiling gcc_rows.c with GCC ${march}" VERBATIM)
+    list(APPEND gcc_objs ${obj})
+  endforeach()
+  add_executable(fastpow_gcc_bench gcc_bench.cpp ${gcc_objs})
+  target_link_libraries(fastpow_gcc_bench PRIVATE fastpow_runtime benchmark::benchmark m)
+endif()
