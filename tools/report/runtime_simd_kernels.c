@@ -14,11 +14,23 @@
 #include <immintrin.h>
 #endif
 
-#define CLAMP01(v) fmaxf(fminf((v), 1.f), 0.f)
+/* fmaxf(fminf(v, 1), 0) as the vector loops' min and max compute it (NaN
+ * gives 1), spelled so that GCC, which compiles this file, inlines it (its
+ * fminf and fmaxf are calls without -ffast-math). */
+static inline float clamp01(float v) {
+  float t = v < 1.f ? v : 1.f;
+  return t > 0.f ? t : 0.f;
+}
+#define CLAMP01(v) clamp01(v)
 
+/* The scalar entry point one element at a time: called through a pointer
+ * the compiler cannot see through, so that no vectorizer (GCC's would
+ * call the variant) turns the loop into vector calls. */
+static float (*volatile ScalarEntry)(float, float) = fastpowf_fmul;
 static void scalar_loop(const float *restrict x, float s, float *restrict y, int n) {
+  float (*f)(float, float) = ScalarEntry;
   for (int i = 0; i < n; ++i)
-    y[i] = fastpowf_fmul(CLAMP01(x[i]), s);
+    y[i] = f(CLAMP01(x[i]), s);
 }
 static float chain(float c, float s, int n) {
   for (int i = 0; i < n; ++i)
