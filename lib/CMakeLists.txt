@@ -25,12 +25,13 @@ add_library(Fastpow MODULE
 target_include_directories(Fastpow SYSTEM PRIVATE ${LLVM_INCLUDE_DIRS})
 separate_arguments(FASTPOW_LLVM_DEFINITIONS NATIVE_COMMAND ${LLVM_DEFINITIONS})
 target_compile_definitions(Fastpow PRIVATE ${FASTPOW_LLVM_DEFINITIONS})
-if(NOT LLVM_ENABLE_RTTI)
-  target_compile_options(Fastpow PRIVATE -fno-rtti)
-endif()
+# Without RTTI whatever LLVM was built with: a plugin that references LLVM's
+# type info (Debian's LLVM has it) fails to load into hosts whose LLVM has
+# none, such as rustc's.
+target_compile_options(Fastpow PRIVATE -fno-rtti)
 target_compile_options(Fastpow PRIVATE -Wall -Wextra -Wno-unused-parameter)
 if(FASTPOW_SANITIZE)
-  # vptr checks need RTTI, which LLVM is built without.
+  # vptr checks need RTTI, which the plugin is built without.
   target_compile_options(Fastpow PRIVATE -fno-sanitize=vptr)
 endif()
 set_target_properties(Fastpow PROPERTIES PREFIX "lib" OUTPUT_NAME "Fastpow")

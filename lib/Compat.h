@@ -20,6 +20,8 @@
 #include "llvm/IR/IntrinsicsAMDGPU.h"
 #include "llvm/IR/IntrinsicsNVPTX.h"
 #include "llvm/Passes/PassBuilder.h"
+#include "llvm/Support/CommandLine.h"
+#include "llvm/Support/raw_ostream.h"
 
 #if LLVM_VERSION_MAJOR < 19 || LLVM_VERSION_MAJOR > 22
 #error "Fastpow supports LLVM 19 to 22"
@@ -40,6 +42,18 @@
 
 namespace fastpow {
 namespace compat {
+
+/// Parses the LLVM options in environment variable \p EnvVar, errors to
+/// \p Errs; LLVM 22 added a file system parameter before it.
+inline bool parseOptionsFrom(const char *EnvVar, const char *ProgramName,
+                             llvm::raw_ostream &Errs) {
+  const char *Argv[] = {ProgramName};
+#if LLVM_VERSION_MAJOR >= 22
+  return llvm::cl::ParseCommandLineOptions(1, Argv, "", &Errs, nullptr, EnvVar);
+#else
+  return llvm::cl::ParseCommandLineOptions(1, Argv, "", &Errs, EnvVar);
+#endif
+}
 
 /// ValueTracking's FP class query; LLVM 21 moved Depth behind the query.
 /// Before LLVM 22 it is asked without assumptions: LLVM 19 concludes from

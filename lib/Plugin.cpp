@@ -32,6 +32,7 @@
 #include "llvm/Support/raw_ostream.h"
 
 #include <cstdio>
+#include <cstdlib>
 #include <optional>
 
 using namespace llvm;
@@ -62,6 +63,9 @@ struct MinGainParser : cl::parser<double> {
     return false;
   }
 };
+
+#define OPTIONS_VARIABLE "FASTPOW_OPTIONS"
+constexpr const char *OptionsVariable = OPTIONS_VARIABLE;
 
 struct CommandLine {
   cl::opt<bool> FastSpecular{
@@ -171,10 +175,30 @@ bool hostMatches() {
   return false;
 }
 
+/// FASTPOW_OPTIONS holds the same words as -mllvm, for hosts that parse
+/// their LLVM options before they load plugins (rustc's -C llvm-args, clang
+/// before 22), where the plugin's options do not exist yet. Read as the
+/// plugin loads, so that a host's own later parse (clang 22's -mllvm) has
+/// the last word. A bad word stops the host as a bad -mllvm word does, with
+/// the same line.
+void readEnvironmentOptions() {
+  const char *Words = std::getenv(OptionsVariable);
+  if (!Words || !*Words)
+    return;
+  std::string Error;
+  raw_string_ostream OS(Error);
+  if (compat::parseOptionsFrom(OptionsVariable, "fastpow (" OPTIONS_VARIABLE ")", OS))
+    return;
+  errs() << OS.str();
+  std::exit(1);
+}
+
 const bool HostMatches = [] {
   bool Matches = hostMatches();
-  if (Matches)
+  if (Matches) {
     commandLine().emplace();
+    readEnvironmentOptions();
+  }
   return Matches;
 }();
 
