@@ -4,6 +4,7 @@ add_library(Fastpow MODULE
   BaseRange.cpp
   CallCost.cpp
   ColdCalls.cpp
+  DeclaredVariants.cpp
   FastpowPass.cpp
   Finalize.cpp
   FunctionOptIn.cpp

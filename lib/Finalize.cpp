@@ -1,6 +1,7 @@
 //===- lib/Finalize.cpp - fastpow's last pass in the pipeline --------------===//
 
 #include "Finalize.h"
+#include "DeclaredVariants.h"
 #include "Marks.h"
 #include "XFastpowInsn.h"
 #include "GPULibrary.h"
@@ -67,15 +68,16 @@ bool keepLoopsBranchFree(Function &F, LoopInfo &LI) {
 } // namespace
 
 PreservedAnalyses FastpowFinalizePass::run(Module &M, ModuleAnalysisManager &MAM) {
+  auto &FAM = MAM.getResult<FunctionAnalysisManagerModuleProxy>(M).getManager();
+  bool Changed = finishDeclaredVariants(M, FAM);
   // Choices first: a call put back takes its guard's cold call with it.
   SmallPtrSet<Function *, 8> PutBack;
-  bool Changed = resolveLoopChoices(M, PutBack);
+  Changed |= resolveLoopChoices(M, PutBack);
   SmallVector<Function *, 8> Variants;
   Changed |= defineSharedVariants(M, Variants);
   Changed |= expandColdCalls(M);
   Changed |= releaseGPULibraryPows(M);
   Changed |= dropUnusedEmulationReference(M);
-  auto &FAM = MAM.getResult<FunctionAnalysisManagerModuleProxy>(M).getManager();
   // The variants were written after the optimizer: what it would have done
   // to the sequence (and does to it inline) is done here.
   FunctionPassManager Tidy;

@@ -21,6 +21,7 @@
 
 #include "CallCost.h"
 #include "ColdCalls.h"
+#include "DeclaredVariants.h"
 #include "Compat.h"
 #include "FastpowPass.h"
 #include "Finalize.h"
@@ -150,6 +151,12 @@ struct CommandLine {
       cl::desc("Inline the shared sequences' vector variants into their loops "
                "where a module has at most N calls of them (0: always shared)")};
 
+  cl::opt<bool> DeclaredVariants{
+      "fast-specular-declared-variants", cl::init(true),
+      cl::desc("Let the vectorizers call the vector variants of functions "
+               "declared '#pragma omp declare simd' and of the runtime's entry "
+               "points (default on; it changes no result)")};
+
   cl::opt<unsigned> MaxChain{
       "fast-specular-max-chain", cl::init(DefaultMaxChainMultiplies),
       cl::desc("Longest multiply chain used for an integer exponent")};
@@ -250,6 +257,10 @@ static FastpowOptions pipelineOptions(bool Late, bool LTOPreLink = false) {
 }
 
 static bool parsePipelineElement(StringRef Name, FunctionPassManager &FPM) {
+  if (Name == "fastpow-declared-variants") {
+    FPM.addPass(FastpowDeclaredVariantsPass());
+    return true;
+  }
   if (!PassBuilder::checkParametrizedPassName(Name, "fastpow"))
     return false;
   auto Opts =
@@ -296,6 +307,11 @@ static void registerCallbacks(PassBuilder &PB) {
         MPM.addPass(FastpowEmitRemarksPass(Remarks));
         MPM.addPass(FastpowWidenColdPass());
       });
+  // Just before the loop vectorizer, after inlining has placed the calls.
+  PB.registerVectorizerStartEPCallback([](FunctionPassManager &FPM, OptimizationLevel) {
+    if (commandLine()->DeclaredVariants)
+      FPM.addPass(FastpowDeclaredVariantsPass());
+  });
   compat::registerOptimizerLast(PB, [](ModulePassManager &MPM, OptimizationLevel Level) {
     MPM.addPass(FastpowFinalizePass(Level.getSpeedupLevel(), commandLine()->InlineSites));
   });

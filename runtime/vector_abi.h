@@ -5,7 +5,7 @@
 // Included by one file per instruction set (vector_abi_<isa>.cpp), each
 // compiled for that ISA alone, which defines the mangled names a vectorizer
 // calls (_ZGV<isa><mask><lanes>vv_<name>, the x86 and AArch64 vector
-// function ABIs) with FASTPOW_VECTOR_VARIANTS below.
+// function ABIs) with FASTPOW_VECTOR_VARIANT below, for the list in fastpow/VectorVariants.def.
 //
 //===----------------------------------------------------------------------===//
 
@@ -44,7 +44,7 @@ template <unsigned Lanes> struct Bodies {
 } // namespace vabi
 } // namespace fastpow
 
-/// The unmasked and masked variants of every entry point for one ISA letter
+/// The unmasked and masked variants of one entry point for one ISA letter
 /// and lane count, \p ATTR on each (AArch64: the vector PCS) and \p MASK the
 /// masked variants' last parameter (ignored: every lane is computed, and the
 /// functions have no side effects).
@@ -57,13 +57,8 @@ template <unsigned Lanes> struct Bodies {
       fastpow::vabi::Bodies<LANES>::Real X, fastpow::vabi::Bodies<LANES>::Real S, MASK) {    \
     return fastpow::vabi::Bodies<LANES>::BODY(X, S);                                         \
   }
-#define FASTPOW_VECTOR_VARIANTS(ISA, LANES, ATTR, MASK)                                       \
-  FASTPOW_VECTOR_VARIANT(ISA, LANES, ATTR, MASK, fastpowf_fmul, fmul)                       \
-  FASTPOW_VECTOR_VARIANT(ISA, LANES, ATTR, MASK, fastpowf, paper)                           \
-  FASTPOW_VECTOR_VARIANT(ISA, LANES, ATTR, MASK, fastpowf_total, total)                     \
-  FASTPOW_VECTOR_VARIANT(ISA, LANES, ATTR, MASK, fastpowf_poly3, poly<fastpow::Poly3Rung>)  \
-  FASTPOW_VECTOR_VARIANT(ISA, LANES, ATTR, MASK, fastpowf_poly4, poly<fastpow::Poly4Rung>)  \
-  FASTPOW_VECTOR_VARIANT(ISA, LANES, ATTR, MASK, fastpowf_poly5, poly<fastpow::Poly5Rung>)  \
-  FASTPOW_VECTOR_VARIANT(ISA, LANES, ATTR, MASK, fastpowf_poly6, poly<fastpow::Poly6Rung>)
+// A file defines every entry point of fastpow/VectorVariants.def for its ISA
+// by defining FASTPOW_ENTRY_POINT(NAME, BODY) as FASTPOW_VECTOR_VARIANT for
+// its letter and lanes, then including the list.
 
 #endif // FASTPOW_RUNTIME_VECTOR_ABI_H

@@ -8,4 +8,6 @@
 
 #include "vector_abi.h"
 
-FASTPOW_VECTOR_VARIANTS(c, 8, , fastpow::vabi::Bodies<8>::Real)
+#define FASTPOW_ENTRY_POINT(NAME, BODY) \
+  FASTPOW_VECTOR_VARIANT(c, 8, , fastpow::vabi::Bodies<8>::Real, NAME, BODY)
+#include "fastpow/VectorVariants.def"

@@ -8,4 +8,6 @@
 
 #include "vector_abi.h"
 
-FASTPOW_VECTOR_VARIANTS(e, 16, , unsigned)
+#define FASTPOW_ENTRY_POINT(NAME, BODY) \
+  FASTPOW_VECTOR_VARIANT(e, 16, , unsigned, NAME, BODY)
+#include "fastpow/VectorVariants.def"

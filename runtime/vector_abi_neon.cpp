@@ -9,6 +9,8 @@
 #include "vector_abi.h"
 
 #if defined(__aarch64__)
-FASTPOW_VECTOR_VARIANTS(n, 4, __attribute__((aarch64_vector_pcs)),
-                        fastpow::vabi::Bodies<4>::Word)
+#define FASTPOW_ENTRY_POINT(NAME, BODY)                                                      \
+  FASTPOW_VECTOR_VARIANT(n, 4, __attribute__((aarch64_vector_pcs)),                          \
+                         fastpow::vabi::Bodies<4>::Word, NAME, BODY)
+#include "fastpow/VectorVariants.def"
 #endif

@@ -8,4 +8,6 @@
 
 #include "vector_abi.h"
 
-FASTPOW_VECTOR_VARIANTS(b, 4, , fastpow::vabi::Bodies<4>::Real)
+#define FASTPOW_ENTRY_POINT(NAME, BODY) \
+  FASTPOW_VECTOR_VARIANT(b, 4, , fastpow::vabi::Bodies<4>::Real, NAME, BODY)
+#include "fastpow/VectorVariants.def"
