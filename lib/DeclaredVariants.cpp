@@ -331,7 +331,8 @@ bool finishDeclaredVariants(Module &M, FunctionAnalysisManager &FAM) {
     CallInst *First = nullptr;
     std::string Scalar;
     SmallVector<std::string, 2> Forms;
-    bool Scalarized = false;
+    bool OutsideVectorLoops = false; // A scalar call outside any widened loop.
+    bool LaneByLane = false;         // One inside a loop the vectorizer widened.
   };
   MapVector<std::string, Outcome, std::map<std::string, unsigned>> Outcomes;
   for (Function &F : M) {
@@ -350,7 +351,7 @@ bool finishDeclaredVariants(Module &M, FunctionAnalysisManager &FAM) {
         if (Callee->hasFnAttribute(AbiMaskKind))
           Form = Callee->getFnAttribute(AbiMaskKind).getValueAsString().split(':').second.str();
         if (!O.First)
-          O = {Call, Scalar.str(), {}, false};
+          O = {Call, Scalar.str(), {}, false, false};
         if (!llvm::is_contained(O.Forms, Form))
           O.Forms.push_back(Form);
         continue;
@@ -369,9 +370,8 @@ bool finishDeclaredVariants(Module &M, FunctionAnalysisManager &FAM) {
         LI = &FAM.getResult<LoopAnalysis>(F);
       Outcome &O = Outcomes[remarkKey(*Call, Callee->getName())];
       if (!O.First)
-        O = {Call, Callee->getName().str(), {}, false};
-      if (!inVectorizedLoop(*Call, *LI))
-        O.Scalarized = true;
+        O = {Call, Callee->getName().str(), {}, false, false};
+      (inVectorizedLoop(*Call, *LI) ? O.LaneByLane : O.OutsideVectorLoops) = true;
     }
   }
 
@@ -381,16 +381,19 @@ bool finishDeclaredVariants(Module &M, FunctionAnalysisManager &FAM) {
       OptimizationRemark R(DEBUG_TYPE, "VectorVariant", userLocation(O.First),
                            O.First->getParent());
       R << "called '" << ore::NV("Callee", O.Scalar) << "' in its vector form"
-        << (O.Forms.size() > 1 ? "s " : " ") << ore::NV("Variants", join(O.Forms, " and "))
-        << " (the declared variant" << (O.Forms.size() > 1 ? "s" : "")
-        << " for this target, as the vectorizer chose)";
+        << (O.Forms.size() > 1 ? "s " : " ") << ore::NV("Variants", join(O.Forms, " and "));
       Remarks.add(std::move(R), O.First);
-    } else if (O.Scalarized) {
+    } else {
+      // A widened loop's scalar remainder holds the call too: lane by lane
+      // only where no vector form was called.
       OptimizationRemarkMissed R(DEBUG_TYPE, "ScalarCall", userLocation(O.First),
                                  O.First->getParent());
-      R << "'" << ore::NV("Callee", O.Scalar)
-        << "' stays a scalar call: it has vector variants for this target, but no "
-           "vectorizer widened the code around it (-Rpass-missed=loop-vectorize says why)";
+      R << "'" << ore::NV("Callee", O.Scalar) << "' stays a scalar call: it has vector "
+        << "variants for this target, but "
+        << (O.OutsideVectorLoops ? "no vectorizer widened the code around it"
+                                 : "the vectorizer calls it lane by lane (its cost model "
+                                   "found that cheaper than the variants)")
+        << " (-Rpass-missed=loop-vectorize says why)";
       Remarks.add(std::move(R), O.First);
     }
   }
