@@ -1,4 +1,4 @@
-/* The loops of loops.c, vectorized by GCC into calls of the runtime's
+/* The loops of loops.c, vectorized by GCC (or by clang with the plugin) into calls of the runtime's
  * vector variants, against the scalar reference lane for lane: 1e7 inputs
  * per loop (bases in [0, 1] at a stride and at random, then every kind of
  * float; exponents from the specular range and arbitrary bits). Built
@@ -10,6 +10,10 @@
 #include <string.h>
 
 #include "fastpow/fastpow.h"
+
+#ifndef FASTPOW_CHECK_NAME /* who compiled loops.c */
+#define FASTPOW_CHECK_NAME "gcc-vector"
+#endif
 
 void row_fmul(float *restrict out, const float *restrict x, float s, int n);
 void row_fmul_per_element(float *restrict out, const float *restrict x,
@@ -65,7 +69,7 @@ int main(int argc, char **argv) {
 #if defined(__x86_64__) && defined(FASTPOW_NEEDS)
   __builtin_cpu_init();
   if (!__builtin_cpu_supports(FASTPOW_NEEDS)) {
-    printf("gcc-vector: this CPU has no %s: skipped\n", FASTPOW_NEEDS);
+    printf(FASTPOW_CHECK_NAME ": this CPU has no %s: skipped\n", FASTPOW_NEEDS);
     return 77;
   }
 #endif
@@ -94,7 +98,7 @@ int main(int argc, char **argv) {
   compare("row_poly3", Out, X, Same, RefPoly3);
   row_poly6(Out, X, Shininess, N);
   compare("row_poly6", Out, X, Same, RefPoly6);
-  printf("gcc-vector: %lu results checked against the scalar reference, %lu mismatches\n",
+  printf(FASTPOW_CHECK_NAME ": %lu results checked against the scalar reference, %lu mismatches\n",
          Checked, Mismatches);
   return Mismatches != 0;
 }
