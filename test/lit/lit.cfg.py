@@ -5,7 +5,7 @@ import lit.formats
 
 config.name = "Fastpow"
 config.test_format = lit.formats.ShTest(not config.use_lit_shell_false)
-config.suffixes = [".ll", ".c", ".cpp", ".cu", ".cl"]
+config.suffixes = [".ll", ".c", ".cpp", ".cu", ".cl", ".f90"]
 config.excludes = ["Inputs"]
 config.test_source_root = os.path.dirname(__file__)
 config.test_exec_root = config.fastpow_lit_obj_root
@@ -21,6 +21,10 @@ config.substitutions.append(
 config.substitutions.append(
     ("%clang-fastpow", f"clang {config.clang_plugin_flags}"))
 config.substitutions.append(("%plugin", config.plugin))
+if config.flang:
+    config.available_features.add("flang")
+    config.substitutions.append(
+        ("%flang-fastpow", f"{config.flang} -fpass-plugin={config.plugin}"))
 # lli as on every CPU (CMakeLists.txt: FASTPOW_LLI_FLAGS).
 config.substitutions.append(("%lli", config.lli))
 config.substitutions.append(("%fastpow-include", config.fastpow_include))
