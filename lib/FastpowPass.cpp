@@ -208,8 +208,10 @@ static bool isSystemHeader(const DIFile *File) {
     Path += File->getFilename();
   }
   StringRef P = Path;
+  // Rust's standard library is compiled in with its sources remapped to
+  // /rustc/<commit>/library (f32::powf's body, say).
   return P.starts_with("/usr/include/") || P.starts_with("/usr/lib/") ||
-         P.starts_with("/usr/local/include/");
+         P.starts_with("/usr/local/include/") || P.starts_with("/rustc/");
 }
 
 /// Where a remark about \p I goes: its own location, or where it was

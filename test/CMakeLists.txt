@@ -7,6 +7,7 @@ add_subdirectory(fuzz)
 add_subdirectory(riscv)
 add_subdirectory(riscv32)
 add_subdirectory(gcc)
+add_subdirectory(rust)
 add_subdirectory(cross)
 
 # .ci/run must run the README's test command verbatim.
