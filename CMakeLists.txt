@@ -59,6 +59,7 @@ set(FASTPOW_LLI_HELPERS ${CMAKE_SOURCE_DIR}/test/support/lli_helpers.ll)
 set(FASTPOW_LLI_FLAGS "" CACHE STRING "Arguments for every lli run of the tests (a list)")
 
 include_directories(${CMAKE_SOURCE_DIR}/include)
+include(cmake/FastpowFrontends.cmake) # flang and rustc, for the tests and the bench
 
 if(FASTPOW_BUILD_TESTS)
   enable_testing() # Before tools/, which adds the report's test.

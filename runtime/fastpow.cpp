@@ -19,6 +19,14 @@
 
 using namespace fastpow;
 
+// Where the float entry points dispatch on the CPU (runtime/dispatch_x86.cpp),
+// these are their scalar forms, for CPUs without SSE4.1.
+#ifdef FASTPOW_LANE_DISPATCH
+#define FASTPOW_SCALAR(NAME) fastpow_scalar_##NAME
+#else
+#define FASTPOW_SCALAR(NAME) NAME
+#endif
+
 namespace {
 uint32_t polyBits(const PolyRung &Rung, float X, float S) {
   ScalarOps O;
@@ -49,7 +57,7 @@ float fastpow_fixed(float Base, uint32_t SFixed) {
   return floatOf(fastpow_bits(bitsOf(Base), SFixed));
 }
 
-float fastpowf(float Base, float S) {
+float FASTPOW_SCALAR(fastpowf)(float Base, float S) {
   return fastpow_fixed(Base, fastpow_exponent_to_fixed(S));
 }
 
@@ -72,7 +80,7 @@ uint32_t fastpow_fmul_bits(uint32_t BaseBits, float S) {
   return fastpowFmulBits(O, BaseBits, S);
 }
 
-float fastpowf_fmul(float Base, float S) {
+float FASTPOW_SCALAR(fastpowf_fmul)(float Base, float S) {
   return floatOf(fastpow_fmul_bits(bitsOf(Base), S));
 }
 
@@ -144,12 +152,12 @@ double fastpow_f64(double Base, double S) {
   return fastpow_f64_fixed(Base, Fixed);
 }
 
-float fastpowf_poly3(float X, float S) { return floatOf(polyBits(Poly3Rung, X, S)); }
-float fastpowf_poly4(float X, float S) { return floatOf(polyBits(Poly4Rung, X, S)); }
-float fastpowf_poly5(float X, float S) { return floatOf(polyBits(Poly5Rung, X, S)); }
-float fastpowf_poly6(float X, float S) { return floatOf(polyBits(Poly6Rung, X, S)); }
+float FASTPOW_SCALAR(fastpowf_poly3)(float X, float S) { return floatOf(polyBits(Poly3Rung, X, S)); }
+float FASTPOW_SCALAR(fastpowf_poly4)(float X, float S) { return floatOf(polyBits(Poly4Rung, X, S)); }
+float FASTPOW_SCALAR(fastpowf_poly5)(float X, float S) { return floatOf(polyBits(Poly5Rung, X, S)); }
+float FASTPOW_SCALAR(fastpowf_poly6)(float X, float S) { return floatOf(polyBits(Poly6Rung, X, S)); }
 
-float fastpowf_total(float X, float S) {
+float FASTPOW_SCALAR(fastpowf_total)(float X, float S) {
   ScalarOps O;
   return floatOf(fastpowTotalBits(O, bitsOf(X), bitsOf(S)));
 }

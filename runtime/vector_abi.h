@@ -57,6 +57,16 @@ template <unsigned Lanes> struct Bodies {
       fastpow::vabi::Bodies<LANES>::Real X, fastpow::vabi::Bodies<LANES>::Real S, MASK) {    \
     return fastpow::vabi::Bodies<LANES>::BODY(X, S);                                         \
   }
+/// The scalar entry point \p NAME computed in lane 0 of the 4-lane body
+/// (x86: the others zero), for the ISA \p ISA that dispatch_x86.cpp picks:
+/// in vector registers it is shorter than the scalar code, whose integer
+/// steps fill the integer register file (runtime/CMakeLists.txt).
+#define FASTPOW_LANE_ENTRY_POINT(ISA, NAME, BODY)                                           \
+  extern "C" float fastpow_lane_##ISA##_##NAME(float X, float S) {                          \
+    using Lanes = fastpow::vabi::Bodies<4>;                                                 \
+    return Lanes::BODY(Lanes::Real(_mm_set_ss(X)), Lanes::Real(_mm_set_ss(S)))[0];          \
+  }
+
 // A file defines every entry point of fastpow/VectorVariants.def for its ISA
 // by defining FASTPOW_ENTRY_POINT(NAME, BODY) as FASTPOW_VECTOR_VARIANT for
 // its letter and lanes, then including the list.

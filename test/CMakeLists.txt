@@ -1,6 +1,6 @@
 find_package(Threads REQUIRED)
 add_subdirectory(unit)
-add_subdirectory(fortran) # Before lit, which takes its flang.
+add_subdirectory(fortran)
 add_subdirectory(lit)
 add_subdirectory(exec)
 add_subdirectory(fuzz)

@@ -25,15 +25,16 @@ extern "C" {
 #endif
 
 /* The float entry points a loop would call have vector variants in the
- * runtime (runtime/vector_abi_*.cpp: the x86-64 vector function ABI's SSE2,
- * AVX, AVX2 and AVX-512 ones, AArch64's Advanced SIMD ones, unmasked and
- * masked, each lane the scalar function's bits). GCC calls them from the
- * loops it vectorizes (-O3, or -O2 -ftree-vectorize; -fopenmp-simd is not
- * needed): `simd` names the variants, `const` says the functions read no
- * memory and set no errno. Other compilers see `const` alone (clang's
- * vectorizer does not use declared variants yet; its plugin inlines the
- * sequence instead). The runtime's own sources define FASTPOW_RUNTIME_BUILD,
- * so that GCC does not make variants of its own from them. */
+ * runtime (fastpow/VectorVariants.def lists them: the x86-64 vector function
+ * ABI's SSE2, AVX, AVX2 and AVX-512 ones, AArch64's Advanced SIMD ones,
+ * unmasked and masked, each lane the scalar function's bits). GCC calls them
+ * from the loops it vectorizes (-O3, or -O2 -ftree-vectorize; -fopenmp-simd
+ * is not needed): `simd` names the variants, `const` says the functions read
+ * no memory and set no errno. clang sees `const` alone; with the plugin
+ * loaded its vectorizer calls the same variants (the plugin knows them from
+ * VectorVariants.def, so no -fopenmp-simd is needed either). The runtime's
+ * own sources define FASTPOW_RUNTIME_BUILD, so that GCC does not make
+ * variants of its own from them. */
 #if defined(__GNUC__) && !defined(__clang__) && (defined(__x86_64__) || defined(__aarch64__)) && \
     !defined(FASTPOW_RUNTIME_BUILD)
 #define FASTPOW_VECTOR __attribute__((simd, const))

@@ -7,18 +7,12 @@
 # before loading plugins needs them)
 # linked with check.c, every result against the runtime. Skipped where no
 # flang of this LLVM is installed (Debian: flang-22).
-find_program(FASTPOW_FLANG NAMES flang-${LLVM_VERSION_MAJOR} flang-new-${LLVM_VERSION_MAJOR}
-             PATHS ${LLVM_TOOLS_BINARY_DIR} NO_DEFAULT_PATH)
-if(NOT FASTPOW_FLANG)
-  find_program(FASTPOW_FLANG NAMES flang-${LLVM_VERSION_MAJOR} flang-new-${LLVM_VERSION_MAJOR})
-endif()
 if(NOT FASTPOW_FLANG OR FASTPOW_SANITIZE)
   if(NOT FASTPOW_SANITIZE)
     message(WARNING "Fastpow: no flang-${LLVM_VERSION_MAJOR}: the Fortran test is skipped")
   endif()
   return()
 endif()
-set(FASTPOW_FLANG ${FASTPOW_FLANG} PARENT_SCOPE)
 set(dir ${CMAKE_CURRENT_SOURCE_DIR})
 set(out ${CMAKE_CURRENT_BINARY_DIR})
 set(plugin -fpass-plugin=$<TARGET_FILE:Fastpow>)

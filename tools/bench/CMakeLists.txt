@@ -46,25 +46,95 @@ if(FASTPOW_BENCH_V3)
   target_compile_definitions(fastpow_bench PRIVATE FASTPOW_BENCH_V3=1)
 endif()
 
-# A GCC user's loop (gcc_rows.c, compiled by GCC 12 -O3 -fopenmp-simd at
-# x86-64-v3 and native): glibc's powf against the runtime's vector variant,
-# timed in one run by fastpow_gcc_bench (docs/PERFORMANCE.md).
+# Every frontend's specular loop, timed in one run by fastpow_frontends_bench
+# (docs/FRONTENDS.md) at x86-64-v3 and native: call_rows.c built by GCC 12
+# (-O3 -fopenmp-simd), by clang without the plugin ("clang"), with it
+# ("plugin": the runtime's variants; "fast": -fast-specular) and without
+# vectorization ("scalar"); fortran_rows.f90 by flang without and with the
+# plugin; test/rust's crate as two cdylibs (rustc without and with it),
+# which the bench loads side by side. Where flang or a rustc of this LLVM
+# is missing, those rows are left out.
 find_program(FASTPOW_BENCH_GCC NAMES gcc-12 gcc)
+find_program(FASTPOW_OBJCOPY NAMES objcopy)
 if(FASTPOW_BENCH_V3 AND FASTPOW_BENCH_GCC)
-  set(gcc_objs)
+  set(call_objs)
+  set(call_src ${CMAKE_CURRENT_SOURCE_DIR}/call_rows.c)
+  set(call_deps ${call_src} ${CMAKE_SOURCE_DIR}/include/fastpow/fastpow.h)
+  set(defs)
   foreach(set v3 native)
     set(march -march=x86-64-v3)
     if(set STREQUAL "native")
       set(march -march=native)
     endif()
-    set(obj ${CMAKE_CURRENT_BINARY_DIR}/gcc_rows_${set}.o)
-    add_custom_command(OUTPUT ${obj}
-      COMMAND ${FASTPOW_BENCH_GCC} -O3 -fopenmp-simd ${march} -I${CMAKE_SOURCE_DIR}/include
-              "-DKERNEL(n)=gcc_${set}_\#\#n" -c ${CMAKE_CURRENT_SOURCE_DIR}/gcc_rows.c -o ${obj}
-      DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/gcc_rows.c ${CMAKE_SOURCE_DIR}/include/fastpow/fastpow.h
-      COMMENT "Compiling gcc_rows.c with GCC ${march}" VERBATIM)
-    list(APPEND gcc_objs ${obj})
+    foreach(build gcc clang scalar)
+      set(obj ${CMAKE_CURRENT_BINARY_DIR}/call_rows_${build}_${set}.o)
+      set(cc ${FASTPOW_CLANG} -O3)
+      if(build STREQUAL "gcc")
+        set(cc ${FASTPOW_BENCH_GCC} -O3 -fopenmp-simd)
+      elseif(build STREQUAL "scalar")
+        list(APPEND cc -fno-vectorize -fno-slp-vectorize)
+      endif()
+      add_custom_command(OUTPUT ${obj}
+        COMMAND ${cc} ${march} -I${CMAKE_SOURCE_DIR}/include "-DKERNEL(n)=${build}_${set}_\#\#n"
+                -c ${call_src} -o ${obj}
+        DEPENDS ${call_deps}
+        COMMENT "Compiling call_rows.c (${build}, ${march})" VERBATIM)
+      list(APPEND call_objs ${obj})
+    endforeach()
+    fastpow_compile_kernel(OUTPUT ${CMAKE_CURRENT_BINARY_DIR}/call_rows_plugin_${set}.o
+      SOURCE ${call_src} PREFIX plugin_${set} FLAGS -O3 ${march} -I${CMAKE_SOURCE_DIR}/include)
+    fastpow_compile_kernel(OUTPUT ${CMAKE_CURRENT_BINARY_DIR}/call_rows_fast_${set}.o
+      SOURCE ${call_src} PREFIX fast_${set} FLAGS -O3 ${march} -I${CMAKE_SOURCE_DIR}/include
+      -mllvm -fast-specular)
+    list(APPEND call_objs ${CMAKE_CURRENT_BINARY_DIR}/call_rows_plugin_${set}.o
+                          ${CMAKE_CURRENT_BINARY_DIR}/call_rows_fast_${set}.o)
+    if(FASTPOW_FLANG AND FASTPOW_OBJCOPY)
+      foreach(build plain fast)
+        set(obj ${CMAKE_CURRENT_BINARY_DIR}/fortran_rows_${build}_${set}.o)
+        set(options)
+        if(build STREQUAL "fast")
+          set(options -fpass-plugin=$<TARGET_FILE:Fastpow> -mllvm -fast-specular)
+        endif()
+        add_custom_command(OUTPUT ${obj}
+          COMMAND ${CMAKE_COMMAND} -E env ${FASTPOW_TOOL_ENV} ${FASTPOW_FLANG} -O3 ${march} ${options}
+                  -c ${CMAKE_CURRENT_SOURCE_DIR}/fortran_rows.f90 -o ${obj}
+          COMMAND ${FASTPOW_OBJCOPY} --redefine-sym fortran_row=flang_${build}_${set}_row ${obj}
+          DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/fortran_rows.f90 Fastpow
+          COMMENT "Compiling fortran_rows.f90 with flang (${build}, ${march})" VERBATIM)
+        list(APPEND call_objs ${obj})
+      endforeach()
+      list(APPEND defs FASTPOW_BENCH_FLANG=1)
+    endif()
+    if(NOT FASTPOW_RUST_SKIP)
+      set(cpu x86-64-v3)
+      if(set STREQUAL "native")
+        set(cpu native)
+      endif()
+      foreach(build plain fast)
+        set(lib ${CMAKE_CURRENT_BINARY_DIR}/librust_${build}_${set}.so)
+        set(options)
+        if(build STREQUAL "fast")
+          set(options -Z llvm-plugins=$<TARGET_FILE:Fastpow>)
+        endif()
+        add_custom_command(OUTPUT ${lib}
+          COMMAND ${CMAKE_COMMAND} -E env RUSTC_BOOTSTRAP=1 FASTPOW_OPTIONS=-fast-specular
+                  ${FASTPOW_RUSTC} --edition 2021 --crate-type=cdylib --crate-name rust_${build}_${set}
+                  -C opt-level=3 -C codegen-units=1 -C target-cpu=${cpu} ${options}
+                  ${CMAKE_SOURCE_DIR}/test/rust/src/lib.rs -o ${lib}
+          DEPENDS ${CMAKE_SOURCE_DIR}/test/rust/src/lib.rs Fastpow
+          COMMENT "Compiling test/rust's crate as a cdylib with rustc (${build}, ${cpu})" VERBATIM)
+        list(APPEND call_objs ${lib})
+        list(APPEND defs FASTPOW_BENCH_RUST_${build}_${set}="${lib}")
+      endforeach()
+      list(APPEND defs FASTPOW_BENCH_RUST=1)
+    endif()
   endforeach()
-  add_executable(fastpow_gcc_bench gcc_bench.cpp ${gcc_objs})
-  target_link_libraries(fastpow_gcc_bench PRIVATE fastpow_runtime benchmark::benchmark m)
+  set_source_files_properties(${call_objs} PROPERTIES EXTERNAL_OBJECT TRUE GENERATED TRUE)
+  set(link_objs ${call_objs})
+  list(FILTER link_objs EXCLUDE REGEX "[.]so$")
+  add_custom_target(fastpow-frontends-bench-inputs DEPENDS ${call_objs})
+  add_executable(fastpow_frontends_bench frontends_bench.cpp ${link_objs})
+  add_dependencies(fastpow_frontends_bench fastpow-frontends-bench-inputs)
+  target_compile_definitions(fastpow_frontends_bench PRIVATE ${defs})
+  target_link_libraries(fastpow_frontends_bench PRIVATE fastpow_runtime benchmark::benchmark m ${CMAKE_DL_LIBS})
 endif()
