@@ -4,6 +4,7 @@ add_library(Fastpow MODULE
   BaseRange.cpp
   CallCost.cpp
   ColdCalls.cpp
+  DeclaredDefinitions.cpp
   DeclaredVariants.cpp
   FastpowPass.cpp
   Finalize.cpp
@@ -20,6 +21,7 @@ add_library(Fastpow MODULE
   Plugin.cpp
   PowCall.cpp
   SharedSequences.cpp
+  VectorABI.cpp
   VectorVariants.cpp
   XFastpowInsn.cpp
 )

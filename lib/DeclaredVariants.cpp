@@ -3,6 +3,7 @@
 #include "DeclaredVariants.h"
 #include "Compat.h"
 #include "Remarks.h"
+#include "VectorABI.h"
 
 #include "llvm/ADT/MapVector.h"
 #include "llvm/ADT/SmallVector.h"
@@ -61,9 +62,14 @@ bool isRuntimeEntryPoint(const Function &Callee) {
 }
 
 /// The VFABI names of the variants \p Callee has: the runtime's, or those
-/// `declare simd` gave it ("_ZGV..." attributes without a value).
+/// `declare simd` gave it ("_ZGV..." attributes without a value). Not those
+/// of a function this module defines: clang makes no variants of it, and
+/// those fastpow-finalize defines for other modules (lane by lane) are no
+/// faster than the calls here.
 SmallVector<std::string, 16> declaredNames(const Function &Callee) {
   SmallVector<std::string, 16> Names;
+  if (!Callee.isDeclaration())
+    return Names;
   if (isRuntimeEntryPoint(Callee))
     for (const RuntimeVariantISA &ISA : RuntimeISAs)
       for (const char *Mask : {"N", "M"})
@@ -75,36 +81,6 @@ SmallVector<std::string, 16> declaredNames(const Function &Callee) {
         !llvm::is_contained(Names, A.getKindAsString()))
       Names.push_back(A.getKindAsString().str());
   return Names;
-}
-
-const char *isaName(VFISAKind ISA) {
-  switch (ISA) {
-  case VFISAKind::SSE:
-    return "SSE2";
-  case VFISAKind::AVX:
-    return "AVX";
-  case VFISAKind::AVX2:
-    return "AVX2";
-  case VFISAKind::AVX512:
-    return "AVX-512";
-  case VFISAKind::AdvancedSIMD:
-    return "Advanced SIMD";
-  case VFISAKind::SVE:
-    return "SVE";
-  default:
-    return "an unknown ISA";
-  }
-}
-
-/// The characteristic data type (the vector ABIs' CDT): the return type,
-/// else the first vector parameter's, else int.
-Type *characteristicType(const VFInfo &Info, const FunctionType &ScalarFT) {
-  if (!ScalarFT.getReturnType()->isVoidTy())
-    return ScalarFT.getReturnType();
-  for (const VFParameter &P : Info.Shape.Parameters)
-    if (P.ParamKind == VFParamKind::Vector)
-      return ScalarFT.getParamType(P.ParamPos);
-  return Type::getInt32Ty(ScalarFT.getContext());
 }
 
 /// How \p Caller's target ranks \p ISA for a variant of \p VectorBits: 0
@@ -141,18 +117,6 @@ unsigned isaRank(VFISAKind ISA, uint64_t VectorBits, const Function &Caller,
       return Has("+sve") || Has("+sve2") ? 2 : 0;
   }
   return 0;
-}
-
-/// The ABI's form of a masked variant's mask: "i<bits>" (x86 'e': one bit
-/// a lane in an integer register) or "v<bits>" (lanes as wide as the
-/// characteristic type, all ones or zero); "" where LLVM's <VF x i1> is
-/// the ABI's (SVE's predicates).
-std::string abiMaskForm(const VFInfo &Info, const FunctionType &ScalarFT) {
-  if (Info.ISA == VFISAKind::SVE)
-    return "";
-  if (Info.ISA == VFISAKind::AVX512)
-    return "i" + std::to_string(std::max(32u, unsigned(Info.Shape.VF.getFixedValue())));
-  return "v" + std::to_string(characteristicType(Info, ScalarFT)->getPrimitiveSizeInBits());
 }
 
 /// A variant of \p Scalar the vectorizer may call, under \p Name.
@@ -277,15 +241,12 @@ void passMaskAsTheABIDoes(CallInst &Call, StringRef Form, StringRef Name) {
   IRBuilder<> B(&Call);
   SmallVector<Value *, 4> Args(Call.args());
   Value *Mask = Args.back();
-  unsigned Bits = 0;
-  Form.drop_front().getAsInteger(10, Bits);
-  auto *MaskTy = cast<VectorType>(Mask->getType());
-  if (Form.front() == 'i') {
-    unsigned Lanes = MaskTy->getElementCount().getFixedValue();
-    Mask = B.CreateZExtOrTrunc(B.CreateBitCast(Mask, B.getIntNTy(Lanes)), B.getIntNTy(Bits));
-  } else {
-    Mask = B.CreateSExt(Mask, VectorType::get(B.getIntNTy(Bits), MaskTy->getElementCount()));
-  }
+  ElementCount Lanes = cast<VectorType>(Mask->getType())->getElementCount();
+  Type *ABIMask = abiMaskType(Form, Lanes, Call.getContext());
+  if (ABIMask->isIntegerTy())
+    Mask = B.CreateZExtOrTrunc(B.CreateBitCast(Mask, B.getIntNTy(Lanes.getFixedValue())), ABIMask);
+  else
+    Mask = B.CreateSExt(Mask, ABIMask);
   Args.back() = Mask;
   SmallVector<Type *, 4> Params;
   for (Value *A : Args)

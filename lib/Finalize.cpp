@@ -1,6 +1,7 @@
 //===- lib/Finalize.cpp - fastpow's last pass in the pipeline --------------===//
 
 #include "Finalize.h"
+#include "DeclaredDefinitions.h"
 #include "DeclaredVariants.h"
 #include "Marks.h"
 #include "XFastpowInsn.h"
@@ -70,6 +71,8 @@ bool keepLoopsBranchFree(Function &F, LoopInfo &LI) {
 PreservedAnalyses FastpowFinalizePass::run(Module &M, ModuleAnalysisManager &MAM) {
   auto &FAM = MAM.getResult<FunctionAnalysisManagerModuleProxy>(M).getManager();
   bool Changed = finishDeclaredVariants(M, FAM);
+  if (DefineDeclaredVariants)
+    Changed |= defineDeclaredVariants(M);
   // Choices first: a call put back takes its guard's cold call with it.
   SmallPtrSet<Function *, 8> PutBack;
   Changed |= resolveLoopChoices(M, PutBack);

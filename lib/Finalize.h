@@ -33,9 +33,13 @@ public:
   /// pipeline would have unrolled it with the call (LoopChoice.h).
   /// \p MaxInlinedSites: shared vector variants are inlined into modules
   /// with at most this many calls of them (SharedSequences.h).
+  /// \p DefineDeclaredVariants: the `declare simd` variants of the
+  /// module's definitions are defined (DeclaredDefinitions.h).
   explicit FastpowFinalizePass(unsigned UnrollLevel = 0,
-                               unsigned MaxInlinedSites = DefaultMaxInlinedSites)
-      : UnrollLevel(UnrollLevel), MaxInlinedSites(MaxInlinedSites) {}
+                               unsigned MaxInlinedSites = DefaultMaxInlinedSites,
+                               bool DefineDeclaredVariants = true)
+      : UnrollLevel(UnrollLevel), MaxInlinedSites(MaxInlinedSites),
+        DefineDeclaredVariants(DefineDeclaredVariants) {}
   llvm::PreservedAnalyses run(llvm::Module &M, llvm::ModuleAnalysisManager &MAM);
   // Wrappers and variant declarations must never reach code generation.
   static bool isRequired() { return true; }
@@ -43,6 +47,7 @@ public:
 private:
   unsigned UnrollLevel;
   unsigned MaxInlinedSites;
+  bool DefineDeclaredVariants;
 };
 
 } // namespace fastpow

@@ -155,7 +155,9 @@ struct CommandLine {
       "fast-specular-declared-variants", cl::init(true),
       cl::desc("Let the vectorizers call the vector variants of functions "
                "declared '#pragma omp declare simd' and of the runtime's entry "
-               "points (default on; it changes no result)")};
+               "points, and define those of the module's own declare-simd "
+               "functions, which clang does not (default on; it changes no "
+               "result)")};
 
   cl::opt<unsigned> MaxChain{
       "fast-specular-max-chain", cl::init(DefaultMaxChainMultiplies),
@@ -287,7 +289,7 @@ static void registerCallbacks(PassBuilder &PB) {
         else if (Name == "fastpow-hold-gpu-library")
           MPM.addPass(FastpowHoldGPULibraryPass());
         else if (Name == "fastpow-finalize")
-          MPM.addPass(FastpowFinalizePass(0, commandLine()->InlineSites));
+          MPM.addPass(FastpowFinalizePass(0, commandLine()->InlineSites, commandLine()->DeclaredVariants));
         else
           return false;
         return true;
@@ -313,7 +315,8 @@ static void registerCallbacks(PassBuilder &PB) {
       FPM.addPass(FastpowDeclaredVariantsPass());
   });
   compat::registerOptimizerLast(PB, [](ModulePassManager &MPM, OptimizationLevel Level) {
-    MPM.addPass(FastpowFinalizePass(Level.getSpeedupLevel(), commandLine()->InlineSites));
+    MPM.addPass(FastpowFinalizePass(Level.getSpeedupLevel(), commandLine()->InlineSites,
+                                    commandLine()->DeclaredVariants));
   });
 }
 

@@ -58,9 +58,12 @@ endforeach()
 # loops.c built by clang (no -fopenmp-simd, no -fast-specular) against
 # check.c; and a user's own `declare simd` functions, user.c built by GCC
 # (which defines every variant its declarations name), called from clang's
-# loops in user_loops.c (-fopenmp-simd) and checked by user_check.c. Each
-# object is checked for a variant's name. x86-64 at the baseline (SSE2),
-# x86-64-v3 (AVX2, skipped without it) and -march=native.
+# loops in user_loops.c (-fopenmp-simd) and checked by user_check.c; then the
+# same with user.c built by clang with the plugin, which defines the
+# variants clang does not make (DeclaredDefinitions.h), so that a project
+# clang builds whole links. Each object is checked for a variant's name.
+# x86-64 at the baseline (SSE2), x86-64-v3 (AVX2, skipped without it) and
+# -march=native.
 set(clang_plugin ${FASTPOW_CLANG} ${FASTPOW_CLANG_PLUGIN_FLAGS})
 add_custom_command(OUTPUT ${out}/user.o
   COMMAND ${FASTPOW_GCC} -O2 -fopenmp-simd -ffp-contract=off -c ${dir}/user.c -o ${out}/user.o
@@ -86,6 +89,7 @@ foreach(config ${clang_configs})
     set(needs_flag "-DFASTPOW_NEEDS=\"${needs}\"")
   endif()
   add_custom_command(OUTPUT ${out}/clang_check_${name} ${out}/clang_user_check_${name}
+                            ${out}/clang_defined_check_${name}
     COMMAND ${clang_plugin} -O3 ${march} ${inc} -c ${dir}/loops.c -o ${out}/clang_loops_${name}.o
     COMMAND ${FASTPOW_GCC} -O2 -fno-tree-vectorize ${needs_flag} -DFASTPOW_CHECK_NAME=\"clang-vector\"
             ${inc} -c ${dir}/check.c -o ${out}/clang_check_${name}.o
@@ -97,6 +101,10 @@ foreach(config ${clang_configs})
             -o ${out}/clang_user_check_${name}.o
     COMMAND ${FASTPOW_GCC} ${out}/clang_user_check_${name}.o ${out}/clang_user_loops_${name}.o
             ${out}/user.o -o ${out}/clang_user_check_${name}
+    COMMAND ${clang_plugin} -O2 -fopenmp-simd -ffp-contract=off ${march} -c ${dir}/user.c
+            -o ${out}/clang_user_${name}.o
+    COMMAND ${FASTPOW_GCC} ${out}/clang_user_check_${name}.o ${out}/clang_user_loops_${name}.o
+            ${out}/clang_user_${name}.o -o ${out}/clang_defined_check_${name}
     DEPENDS ${dir}/loops.c ${dir}/check.c ${dir}/user_loops.c ${dir}/user_check.c ${dir}/user.h
             ${out}/user.o fastpow_runtime Fastpow ${CMAKE_SOURCE_DIR}/include/fastpow/fastpow.h
     COMMENT "Building clang's vector-variant checks (${name})" VERBATIM)
@@ -109,6 +117,10 @@ foreach(config ${clang_configs})
   add_test(NAME clang-declare-simd-${name}
     COMMAND sh -c "${FASTPOW_NM_HOST} ${out}/clang_user_loops_${name}.o | grep -Eq ' U ${user_variant}$' || { echo 'user_loops.c calls no ${user_variant}:'; ${FASTPOW_NM_HOST} ${out}/clang_user_loops_${name}.o; exit 1; }; exec ${out}/clang_user_check_${name}")
   set_tests_properties(clang-declare-simd-${name} PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 300
+    PASS_REGULAR_EXPRESSION "clang-declare-simd: [0-9]+ results checked against the scalar functions, 0 mismatches")
+  add_test(NAME clang-declare-simd-defined-${name}
+    COMMAND sh -c "${FASTPOW_NM_HOST} ${out}/clang_user_${name}.o | grep -Eq ' W ${user_variant}$' || { echo 'the plugin defined no ${user_variant}:'; ${FASTPOW_NM_HOST} ${out}/clang_user_${name}.o; exit 1; }; exec ${out}/clang_defined_check_${name}")
+  set_tests_properties(clang-declare-simd-defined-${name} PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 300
     PASS_REGULAR_EXPRESSION "clang-declare-simd: [0-9]+ results checked against the scalar functions, 0 mismatches")
 endforeach()
 
@@ -148,6 +160,7 @@ set_tests_properties(gcc-vector-aarch64 PROPERTIES TIMEOUT 600
 # clang's AArch64 loops (the 'n' variants) against the same runtime objects,
 # and the user's library built by GCC for AArch64.
 add_custom_command(OUTPUT ${out}/clang_check_aarch64 ${out}/clang_user_check_aarch64
+                          ${out}/clang_defined_check_aarch64
   COMMAND ${clang_plugin} --target=aarch64-linux-gnu -O3 ${inc} -c ${dir}/loops.c
           -o ${out}/clang_loops_aarch64.o
   COMMAND ${FASTPOW_AARCH64_GCC} -O2 -fno-tree-vectorize -DFASTPOW_CHECK_NAME=\"clang-vector\"
@@ -162,6 +175,10 @@ add_custom_command(OUTPUT ${out}/clang_check_aarch64 ${out}/clang_user_check_aar
           -o ${out}/clang_user_check_aarch64.o
   COMMAND ${FASTPOW_AARCH64_GCC} -static ${out}/clang_user_check_aarch64.o
           ${out}/clang_user_loops_aarch64.o ${out}/user_aarch64.o -o ${out}/clang_user_check_aarch64
+  COMMAND ${clang_plugin} --target=aarch64-linux-gnu -O2 -fopenmp-simd -ffp-contract=off -c ${dir}/user.c
+          -o ${out}/clang_user_aarch64.o
+  COMMAND ${FASTPOW_AARCH64_GCC} -static ${out}/clang_user_check_aarch64.o
+          ${out}/clang_user_loops_aarch64.o ${out}/clang_user_aarch64.o -o ${out}/clang_defined_check_aarch64
   DEPENDS ${dir}/loops.c ${dir}/check.c ${dir}/user.c ${dir}/user.h ${dir}/user_loops.c
           ${dir}/user_check.c ${rt_objects} Fastpow ${CMAKE_SOURCE_DIR}/include/fastpow/fastpow.h
   COMMENT "Building clang's vector-variant checks for AArch64" VERBATIM)
@@ -174,4 +191,8 @@ set_tests_properties(clang-vector-aarch64 PROPERTIES TIMEOUT 600
 add_test(NAME clang-declare-simd-aarch64
   COMMAND sh -c "${FASTPOW_NM_HOST} ${out}/clang_user_loops_aarch64.o | grep -Eq ' U _ZGVn[NM][24]v+_shade$' || { echo 'user_loops.c calls no _ZGVn*_shade'; exit 1; }; exec ${FASTPOW_QEMU_AARCH64} ${out}/clang_user_check_aarch64")
 set_tests_properties(clang-declare-simd-aarch64 PROPERTIES TIMEOUT 600
+  PASS_REGULAR_EXPRESSION "clang-declare-simd: [0-9]+ results checked against the scalar functions, 0 mismatches")
+add_test(NAME clang-declare-simd-defined-aarch64
+  COMMAND sh -c "${FASTPOW_NM_HOST} ${out}/clang_user_aarch64.o | grep -Eq ' W _ZGVnN4vv_shade$' || { echo 'the plugin defined no _ZGVnN4vv_shade'; exit 1; }; exec ${FASTPOW_QEMU_AARCH64} ${out}/clang_defined_check_aarch64")
+set_tests_properties(clang-declare-simd-defined-aarch64 PROPERTIES TIMEOUT 600
   PASS_REGULAR_EXPRESSION "clang-declare-simd: [0-9]+ results checked against the scalar functions, 0 mismatches")
