@@ -289,7 +289,8 @@ static void registerCallbacks(PassBuilder &PB) {
         else if (Name == "fastpow-hold-gpu-library")
           MPM.addPass(FastpowHoldGPULibraryPass());
         else if (Name == "fastpow-finalize")
-          MPM.addPass(FastpowFinalizePass(0, commandLine()->InlineSites, commandLine()->DeclaredVariants));
+          MPM.addPass(FastpowFinalizePass(0, commandLine()->InlineSites,
+                                          commandLine()->DeclaredVariants));
         else
           return false;
         return true;

@@ -21,7 +21,7 @@ config.substitutions.append(
 config.substitutions.append(
     ("%clang-fastpow", f"clang {config.clang_plugin_flags}"))
 config.substitutions.append(("%plugin", config.plugin))
-if config.flang:
+if config.flang and not config.flang.endswith("NOTFOUND"):
     config.available_features.add("flang")
     config.substitutions.append(
         ("%flang-fastpow", f"{config.flang} -fpass-plugin={config.plugin}"))

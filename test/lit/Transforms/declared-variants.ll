@@ -285,9 +285,9 @@ declare float @fastpowf_fmul(float, float) #13
 
 ; REMARK-DAG: remark: <unknown>:0:0: called 'myf' in its vector form _ZGVbN4vv_myf
 ; REMARK-DAG: remark: <unknown>:0:0: called 'myf' in its vector form _ZGVdN8vv_myf
-; REMARK-DAG: remark: <unknown>:0:0: called 'myf' in its vector forms _ZGVeN16vv_myf and _ZGVbN4vv_myf
+; REMARK-DAG: remark: <unknown>:0:0: called 'myf' in its vector forms _ZGVeN16vv_myf and _ZGV{{b|d}}N{{4|8}}vv_myf
 ; REMARK-DAG: remark: <unknown>:0:0: called 'myf' in its vector form _ZGVdM8vv_myf
-; REMARK-DAG: remark: <unknown>:0:0: called 'myf' in its vector forms _ZGVeM16vv_myf and _ZGVbM4vv_myf
+; REMARK-DAG: remark: <unknown>:0:0: called 'myf' in its vector forms _ZGVeM16vv_myf and _ZGV{{b|d}}M{{4|8}}vv_myf
 ; REMARK-DAG: remark: <unknown>:0:0: called 'myu' in its vector form _ZGVdN8vu_myu
 ; REMARK-DAG: remark: <unknown>:0:0: called 'fastpowf_fmul' in its vector form _ZGVdN8vv_fastpowf_fmul
 ; REMARK-DAG: remark: <unknown>:0:0: 'only512' stays a scalar call: none of its vector variants (declared for AVX-512) runs on this target

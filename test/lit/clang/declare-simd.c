@@ -5,7 +5,7 @@
 // compute the scalar function's bits. Per ISA the best the target runs;
 // conditional calls the masked variant, its mask as the ABI passes it;
 // uniform and linear parameters as declared. Without the plugin every call
-// stays scalar.
+// stays scalar. (LLVM 22 adds an SSE2 epilogue to the AVX2 loops; 19 does not.)
 //
 // RUN: %clang-fastpow -O3 -fopenmp-simd -march=x86-64-v3 -I%fastpow-include -S -emit-llvm -o - %s -Rpass=fastpow -Rpass-missed=fastpow 2>%t.v3 | FileCheck %s --check-prefixes=CHECK,V3
 // RUN: FileCheck --check-prefix=REMARK %s < %t.v3
@@ -80,9 +80,9 @@ void row_runtime(float *restrict out, const float *restrict x, float s, int n) {
 // CHECK-NOT: vector-function-abi-variant
 // CHECK-NOT: fastpow.abi
 
-// REMARK: declare-simd.c:36:14: remark: called 'shade' in its vector forms _ZGVdN8vv_shade and _ZGVbN4vv_shade [-Rpass=fastpow]
+// REMARK: declare-simd.c:36:14: remark: called 'shade' in its vector form{{s?}} _ZGVdN8vv_shade{{( and _ZGVbN4vv_shade)?}} [-Rpass=fastpow]
 // REMARK: declare-simd.c:49:16: remark: called 'shade' in its vector form _ZGVdM8vv_shade [-Rpass=fastpow]
-// REMARK: declare-simd.c:58:14: remark: called 'shade_uniform' in its vector forms _ZGVdN8vu_shade_uniform and _ZGVbN4vu_shade_uniform
-// REMARK: declare-simd.c:66:14: remark: called 'shade_linear' in its vector forms _ZGVdN8vul_shade_linear and _ZGVbN4vul_shade_linear
+// REMARK: declare-simd.c:58:14: remark: called 'shade_uniform' in its vector form{{s?}} _ZGVdN8vu_shade_uniform
+// REMARK: declare-simd.c:66:14: remark: called 'shade_linear' in its vector form{{s?}} _ZGVdN8vul_shade_linear
 // REMARK: declare-simd.c:77:14: remark: called 'fastpowf_fmul' in its vector form _ZGVdN8vv_fastpowf_fmul [-Rpass=fastpow]
 // REMARK-NOT: remark
