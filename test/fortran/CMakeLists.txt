@@ -34,11 +34,12 @@ foreach(name shade scalar total)
   list(APPEND objects ${out}/${name}.o)
 endforeach()
 add_custom_command(OUTPUT ${out}/fortran_check
-  COMMAND ${CMAKE_C_COMPILER} -O2 -I${CMAKE_SOURCE_DIR}/include -c ${dir}/check.c
+  COMMAND ${CMAKE_C_COMPILER} -O2 -I${CMAKE_SOURCE_DIR}/include -I${CMAKE_SOURCE_DIR}/test/support
+          -c ${dir}/check.c
           -o ${out}/check.o
   COMMAND ${FASTPOW_FLANG} ${out}/check.o ${objects} $<TARGET_FILE:fastpow_runtime> -lstdc++ -lm
           -o ${out}/fortran_check
-  DEPENDS ${dir}/check.c ${objects} fastpow_runtime
+  DEPENDS ${dir}/check.c ${CMAKE_SOURCE_DIR}/test/support/check_bits.h ${objects} fastpow_runtime
   COMMENT "Linking the Fortran check" VERBATIM)
 add_custom_target(fastpow-fortran-check ALL DEPENDS ${out}/fortran_check)
 add_test(NAME fortran COMMAND ${out}/fortran_check)

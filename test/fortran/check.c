@@ -10,6 +10,7 @@
 #include <stdlib.h>
 #include <string.h>
 
+#include "check_bits.h"
 #include "fastpow/fastpow.h"
 
 void fortran_shade_row(int n, const float *x, float s, float *y);
@@ -17,24 +18,6 @@ void fortran_shade_row_const(int n, const float *x, float *y);
 void fortran_shade_row_per_element(int n, const float *x, const float *s, float *y);
 float fortran_shade_one(float x, float s);
 void fortran_shade_row_total(int n, const float *x, const float *s, float *y);
-
-static uint32_t bits(float F) {
-  uint32_t B;
-  memcpy(&B, &F, 4);
-  return B;
-}
-static float fromBits(uint32_t B) {
-  float F;
-  memcpy(&F, &B, 4);
-  return F;
-}
-static uint64_t Rng = 0x9E3779B97F4A7C15ull;
-static uint32_t rnd(void) {
-  Rng ^= Rng >> 12;
-  Rng ^= Rng << 25;
-  Rng ^= Rng >> 27;
-  return (uint32_t)((Rng * 0x2545F4914F6CDD1Dull) >> 32);
-}
 
 enum { N = 1000000 };
 static unsigned long Checked, Mismatches;

@@ -18,7 +18,7 @@ if(NOT FASTPOW_GCC OR NOT FASTPOW_NM_HOST)
 endif()
 set(dir ${CMAKE_CURRENT_SOURCE_DIR})
 set(out ${CMAKE_CURRENT_BINARY_DIR})
-set(inc -I${CMAKE_SOURCE_DIR}/include)
+set(inc -I${CMAKE_SOURCE_DIR}/include -I${CMAKE_SOURCE_DIR}/test/support)
 
 # name, flags, the variant the loop must call (a regular expression)
 set(configs)
@@ -45,7 +45,8 @@ foreach(config ${configs})
             -o ${out}/check_${name}.o
     COMMAND ${FASTPOW_GCC} ${out}/check_${name}.o ${out}/loops_${name}.o
             $<TARGET_FILE:fastpow_runtime> -lstdc++ -lm -o ${out}/check_${name}
-    DEPENDS ${dir}/check.c ${out}/loops_${name}.o fastpow_runtime
+    DEPENDS ${dir}/check.c ${CMAKE_SOURCE_DIR}/test/support/check_bits.h ${out}/loops_${name}.o
+            fastpow_runtime
     COMMENT "Linking the GCC vector-variant check (${name})" VERBATIM)
   add_custom_target(fastpow-gcc-${name} ALL DEPENDS ${out}/check_${name})
   add_test(NAME gcc-vector-${name}
@@ -97,7 +98,7 @@ foreach(config ${clang_configs})
             $<TARGET_FILE:fastpow_runtime> -lstdc++ -lm -o ${out}/clang_check_${name}
     COMMAND ${clang_plugin} -O3 -fopenmp-simd ${march} -c ${dir}/user_loops.c
             -o ${out}/clang_user_loops_${name}.o
-    COMMAND ${FASTPOW_GCC} -O2 -fno-tree-vectorize ${needs_flag} -c ${dir}/user_check.c
+    COMMAND ${FASTPOW_GCC} -O2 -fno-tree-vectorize ${needs_flag} ${inc} -c ${dir}/user_check.c
             -o ${out}/clang_user_check_${name}.o
     COMMAND ${FASTPOW_GCC} ${out}/clang_user_check_${name}.o ${out}/clang_user_loops_${name}.o
             ${out}/user.o -o ${out}/clang_user_check_${name}
@@ -106,6 +107,7 @@ foreach(config ${clang_configs})
     COMMAND ${FASTPOW_GCC} ${out}/clang_user_check_${name}.o ${out}/clang_user_loops_${name}.o
             ${out}/clang_user_${name}.o -o ${out}/clang_defined_check_${name}
     DEPENDS ${dir}/loops.c ${dir}/check.c ${dir}/user_loops.c ${dir}/user_check.c ${dir}/user.h
+            ${CMAKE_SOURCE_DIR}/test/support/check_bits.h
             ${out}/user.o fastpow_runtime Fastpow ${CMAKE_SOURCE_DIR}/include/fastpow/fastpow.h
     COMMENT "Building clang's vector-variant checks (${name})" VERBATIM)
   add_custom_target(fastpow-clang-variants-${name} ALL
@@ -150,6 +152,7 @@ add_custom_command(OUTPUT ${out}/check_aarch64
   COMMAND ${FASTPOW_AARCH64_GXX} -static ${out}/check_aarch64.o ${out}/loops_aarch64.o ${rt_objects}
           -lm -o ${out}/check_aarch64
   DEPENDS ${dir}/loops.c ${dir}/check.c ${rt_objects} ${CMAKE_SOURCE_DIR}/include/fastpow/fastpow.h
+          ${CMAKE_SOURCE_DIR}/test/support/check_bits.h
   COMMENT "Building the GCC vector-variant check for AArch64" VERBATIM)
 add_custom_target(fastpow-gcc-aarch64 ALL DEPENDS ${out}/check_aarch64)
 add_test(NAME gcc-vector-aarch64
@@ -171,7 +174,7 @@ add_custom_command(OUTPUT ${out}/clang_check_aarch64 ${out}/clang_user_check_aar
           -o ${out}/user_aarch64.o
   COMMAND ${clang_plugin} --target=aarch64-linux-gnu -O3 -fopenmp-simd -c ${dir}/user_loops.c
           -o ${out}/clang_user_loops_aarch64.o
-  COMMAND ${FASTPOW_AARCH64_GCC} -O2 -fno-tree-vectorize -c ${dir}/user_check.c
+  COMMAND ${FASTPOW_AARCH64_GCC} -O2 -fno-tree-vectorize ${inc} -c ${dir}/user_check.c
           -o ${out}/clang_user_check_aarch64.o
   COMMAND ${FASTPOW_AARCH64_GCC} -static ${out}/clang_user_check_aarch64.o
           ${out}/clang_user_loops_aarch64.o ${out}/user_aarch64.o -o ${out}/clang_user_check_aarch64
@@ -181,6 +184,7 @@ add_custom_command(OUTPUT ${out}/clang_check_aarch64 ${out}/clang_user_check_aar
           ${out}/clang_user_loops_aarch64.o ${out}/clang_user_aarch64.o -o ${out}/clang_defined_check_aarch64
   DEPENDS ${dir}/loops.c ${dir}/check.c ${dir}/user.c ${dir}/user.h ${dir}/user_loops.c
           ${dir}/user_check.c ${rt_objects} Fastpow ${CMAKE_SOURCE_DIR}/include/fastpow/fastpow.h
+          ${CMAKE_SOURCE_DIR}/test/support/check_bits.h
   COMMENT "Building clang's vector-variant checks for AArch64" VERBATIM)
 add_custom_target(fastpow-clang-variants-aarch64 ALL
   DEPENDS ${out}/clang_check_aarch64 ${out}/clang_user_check_aarch64)

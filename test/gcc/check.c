@@ -9,6 +9,7 @@
 #include <stdlib.h>
 #include <string.h>
 
+#include "check_bits.h"
 #include "fastpow/fastpow.h"
 
 #ifndef FASTPOW_CHECK_NAME /* who compiled loops.c */
@@ -22,25 +23,6 @@ void row_paper(float *restrict out, const float *restrict x, float s, int n);
 void row_total(float *restrict out, const float *restrict x, const float *restrict s, int n);
 void row_poly3(float *restrict out, const float *restrict x, float s, int n);
 void row_poly6(float *restrict out, const float *restrict x, float s, int n);
-
-static uint32_t bits(float F) {
-  uint32_t B;
-  memcpy(&B, &F, 4);
-  return B;
-}
-static float fromBits(uint32_t B) {
-  float F;
-  memcpy(&F, &B, 4);
-  return F;
-}
-
-static uint64_t Rng = 0x9E3779B97F4A7C15ull;
-static uint32_t rnd(void) {
-  Rng ^= Rng >> 12;
-  Rng ^= Rng << 25;
-  Rng ^= Rng >> 27;
-  return (uint32_t)((Rng * 0x2545F4914F6CDD1Dull) >> 32);
-}
 
 enum { N = 10000000 };
 static unsigned long Checked, Mismatches;

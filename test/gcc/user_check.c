@@ -9,15 +9,8 @@
 #include <stdlib.h>
 #include <string.h>
 
+#include "check_bits.h"
 #include "user.h"
-
-static uint64_t Rng = 0x9E3779B97F4A7C15ull;
-static uint32_t rnd(void) {
-  Rng ^= Rng >> 12;
-  Rng ^= Rng << 25;
-  Rng ^= Rng >> 27;
-  return (uint32_t)((Rng * 0x2545F4914F6CDD1Dull) >> 32);
-}
 
 enum { N = 1000000 };
 static unsigned long Checked, Mismatches;

@@ -50,8 +50,8 @@ endif()
 # (docs/FRONTENDS.md) at x86-64-v3 and native: call_rows.c built by GCC 12
 # (-O3 -fopenmp-simd), by clang without the plugin ("clang"), with it
 # ("plugin": the runtime's variants; "fast": -fast-specular) and without
-# vectorization ("scalar"); fortran_rows.f90 by flang without and with the
-# plugin; test/rust's crate as two cdylibs (rustc without and with it),
+# vectorization ("scalar"); test/fortran/shade.f90 by flang without and
+# with the plugin; test/rust's crate as two cdylibs (rustc without and with it),
 # which the bench loads side by side. Where flang or a rustc of this LLVM
 # is missing, those rows are left out.
 find_program(FASTPOW_BENCH_GCC NAMES gcc-12 gcc)
@@ -90,17 +90,20 @@ if(FASTPOW_BENCH_V3 AND FASTPOW_BENCH_GCC)
                           ${CMAKE_CURRENT_BINARY_DIR}/call_rows_fast_${set}.o)
     if(FASTPOW_FLANG AND FASTPOW_OBJCOPY)
       foreach(build plain fast)
-        set(obj ${CMAKE_CURRENT_BINARY_DIR}/fortran_rows_${build}_${set}.o)
+        set(obj ${CMAKE_CURRENT_BINARY_DIR}/fortran_shade_${build}_${set}.o)
         set(options)
         if(build STREQUAL "fast")
           set(options -fpass-plugin=$<TARGET_FILE:Fastpow> -mllvm -fast-specular)
         endif()
         add_custom_command(OUTPUT ${obj}
           COMMAND ${CMAKE_COMMAND} -E env ${FASTPOW_TOOL_ENV} ${FASTPOW_FLANG} -O3 ${march} ${options}
-                  -c ${CMAKE_CURRENT_SOURCE_DIR}/fortran_rows.f90 -o ${obj}
-          COMMAND ${FASTPOW_OBJCOPY} --redefine-sym fortran_row=flang_${build}_${set}_row ${obj}
-          DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/fortran_rows.f90 Fastpow
-          COMMENT "Compiling fortran_rows.f90 with flang (${build}, ${march})" VERBATIM)
+                  -c ${CMAKE_SOURCE_DIR}/test/fortran/shade.f90 -o ${obj}
+          COMMAND ${FASTPOW_OBJCOPY} --redefine-sym fortran_shade_row=flang_${build}_${set}_row
+                  --redefine-sym fortran_shade_row_const=flang_${build}_${set}_row_const
+                  --redefine-sym fortran_shade_row_per_element=flang_${build}_${set}_row_per_element
+                  ${obj}
+          DEPENDS ${CMAKE_SOURCE_DIR}/test/fortran/shade.f90 Fastpow
+          COMMENT "Compiling test/fortran/shade.f90 with flang (${build}, ${march})" VERBATIM)
         list(APPEND call_objs ${obj})
       endforeach()
       list(APPEND defs FASTPOW_BENCH_FLANG=1)
