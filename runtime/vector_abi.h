@@ -23,13 +23,21 @@ template <unsigned Lanes> struct Bodies {
   using Real = typename Ops::Real;
   using Word = typename Ops::Word;
 
+  // The fmul and paper cores saturate at once (Datapath.h's saturateAtOnce):
+  // the same bits, three cycles shorter.
   static Real fmul(Real X, Real S) {
     Ops O;
-    return O.bitsToReal(fastpowFmulBits(O, O.realToBits(X), S));
+    Word XB = O.realToBits(X);
+    Word Core = fastpowFmulBits(O, XB, S, SaturatedAfter);
+    return O.bitsToReal(saturateAtOnce(O, Core, O.eq(XB, O.lit(k::OneBits)), O.bitsAreZero(XB),
+                                       O.realIsZero(S)));
   }
   static Real paper(Real X, Real S) { // fastpowf: s to 8.16, the paper's datapath
     Ops O;
-    return O.bitsToReal(fastpowBits(O, O.realToBits(X), exponentToFixed(O, O.realToBits(S))));
+    Word XB = O.realToBits(X), S16 = exponentToFixed(O, O.realToBits(S));
+    Word Core = fastpowBits(O, XB, S16, SaturatedAfter);
+    return O.bitsToReal(saturateAtOnce(O, Core, O.eq(XB, O.lit(k::OneBits)), O.bitsAreZero(XB),
+                                       O.eq(S16, O.lit(0))));
   }
   static Real total(Real X, Real S) {
     Ops O;

@@ -313,6 +313,27 @@ typename Ops::Word saturate(Ops &O, typename Ops::Word Result, IsOneFn IsOne,
   return Result;
 }
 
+/// saturate's three cases, every one open, as one select after the
+/// datapath: the same bits (x == 1 and x == +-0 exclude each other, and
+/// s == 0 wins), with the tests and the value beside the datapath instead
+/// of three selects after it. For the runtime's vector bodies, whose
+/// selects are one instruction each; the datapath then takes
+/// SaturatedAfter, under which saturate adds nothing.
+template <class Ops>
+typename Ops::Word saturateAtOnce(Ops &O, typename Ops::Word Result,
+                                  typename Ops::Bool IsOne, typename Ops::Bool IsZero,
+                                  typename Ops::Bool SIsZero) {
+  auto ToOne = O.orB(SIsZero, IsOne);
+  auto Special = O.orB(ToOne, IsZero);
+  auto Value = O.select(ToOne, O.lit(k::OneBits), O.lit(0));
+  return O.select(Special, Value, Result);
+}
+inline constexpr SiteFacts SaturatedAfter = [] {
+  SiteFacts F;
+  F.BaseMayBeOne = F.BaseMayBeZero = F.ExponentMayBeZero = false;
+  return F;
+}();
+
 /// The Fastpow datapath: bits of x^s for x in [0, 1] (as float bits, -0
 /// included) and s in the core's fixed point (8.16 for the paper's core).
 /// Total on all inputs: every integer operation is defined, so any two
