@@ -19,6 +19,7 @@
 void row_fmul(float *restrict out, const float *restrict x, float s, int n);
 void row_fmul_per_element(float *restrict out, const float *restrict x,
                           const float *restrict s, int n);
+void row_fmul_const(float *restrict out, const float *restrict x, int n);
 void row_paper(float *restrict out, const float *restrict x, float s, int n);
 void row_total(float *restrict out, const float *restrict x, const float *restrict s, int n);
 void row_poly3(float *restrict out, const float *restrict x, float s, int n);
@@ -72,6 +73,12 @@ int main(int argc, char **argv) {
   compare("row_fmul", Out, X, Same, RefFmul);
   row_fmul_per_element(Out, X, S, N);
   compare("row_fmul_per_element", Out, X, S, RefFmul);
+  for (int I = 0; I < N; ++I)
+    Same[I] = 10.5f;
+  row_fmul_const(Out, X, N);
+  compare("row_fmul_const", Out, X, Same, RefFmul);
+  for (int I = 0; I < N; ++I)
+    Same[I] = Shininess;
   row_paper(Out, X, Shininess, N);
   compare("row_paper", Out, X, Same, RefPaper);
   row_total(Out, X, S, N);

@@ -14,6 +14,11 @@ void row_fmul_per_element(float *restrict out, const float *restrict x,
     out[i] = fastpowf_fmul(x[i], s[i]);
 }
 
+void row_fmul_const(float *restrict out, const float *restrict x, int n) {
+  for (int i = 0; i < n; ++i)
+    out[i] = fastpowf_fmul(x[i], 10.5f);
+}
+
 void row_paper(float *restrict out, const float *restrict x, float s, int n) {
   for (int i = 0; i < n; ++i)
     out[i] = fastpowf(x[i], s);
