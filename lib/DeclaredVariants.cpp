@@ -205,6 +205,8 @@ std::string mapCall(CallInst &Call, Function &Callee, const TargetTransformInfo 
 
 } // namespace
 
+bool hasDeclaredVariants(const Function &Callee) { return !declaredNames(Callee).empty(); }
+
 PreservedAnalyses FastpowDeclaredVariantsPass::run(Function &F, FunctionAnalysisManager &FAM) {
   if (F.hasOptNone() || F.isDeclaration())
     return PreservedAnalyses::all();

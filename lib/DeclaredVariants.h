@@ -27,6 +27,11 @@
 
 #include "llvm/IR/PassManager.h"
 
+namespace llvm {
+class Function;
+class Module;
+} // namespace llvm
+
 namespace fastpow {
 
 class FastpowDeclaredVariantsPass
@@ -34,6 +39,10 @@ class FastpowDeclaredVariantsPass
 public:
   llvm::PreservedAnalyses run(llvm::Function &F, llvm::FunctionAnalysisManager &FAM);
 };
+
+/// Whether calls of \p Callee get vector variants here (the runtime's entry
+/// points; a declaration with `declare simd`'s names), whatever the target.
+bool hasDeclaredVariants(const llvm::Function &Callee);
 
 /// After the vectorizers: the stand-ins' calls become calls of the ABI
 /// variants, one remark per source call says which forms it was called in

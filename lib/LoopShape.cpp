@@ -1,6 +1,7 @@
 //===- lib/LoopShape.cpp - Loops the vectorizer will not widen -------------===//
 
 #include "LoopShape.h"
+#include "DeclaredVariants.h"
 #include "PowCall.h"
 
 #include "llvm/Analysis/IVDescriptors.h"
@@ -18,7 +19,8 @@ namespace fastpow {
 
 /// Whether the vectorizer can widen \p CB, as its legality check asks: an
 /// intrinsic, a library call with a vector intrinsic or a vector library
-/// form, a declared vector variant, or a pow call (which this pass lowers).
+/// form, a declared vector variant (or one fastpow-declared-variants will
+/// declare: DeclaredVariants.h), or a pow call (which this pass lowers).
 static bool isWidenable(CallBase &CB, const TargetLibraryInfo &TLI) {
   if (isa<IntrinsicInst>(CB))
     return true;
@@ -30,7 +32,8 @@ static bool isWidenable(CallBase &CB, const TargetLibraryInfo &TLI) {
         !VFDatabase::getMappings(*CI).empty() || recognizePow(*CI))
       return true;
   }
-  return TLI.isFunctionVectorizable(F->getName()) || F->getName().starts_with("fastpow.");
+  return TLI.isFunctionVectorizable(F->getName()) || F->getName().starts_with("fastpow.") ||
+         hasDeclaredVariants(*F);
 }
 
 /// Whether the user's loop hints speak to the vectorizer (a pragma's width,
