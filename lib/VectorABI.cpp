@@ -54,7 +54,7 @@ const char *isaFeatures(VFISAKind ISA) {
   case VFISAKind::AVX2:
     return "+avx2";
   case VFISAKind::AVX512:
-    return "+avx512f";
+    return "+avx512f,+evex512"; // LLVM 18 to 21 need EVEX512 for zmm registers.
   case VFISAKind::AdvancedSIMD:
     return "+neon";
   case VFISAKind::SVE:

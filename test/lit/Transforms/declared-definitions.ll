@@ -49,7 +49,7 @@ define float @hand(float %x) #3 {
 ; CHECK-NOT: _ZGVnN4v_shade
 ; CHECK-DAG: attributes #[[SSE]] = { {{.*}}"min-legal-vector-width"="128" {{.*}}"target-features"="+sse2"
 ; CHECK-DAG: attributes #[[AVX2]] = { {{.*}}"min-legal-vector-width"="256" {{.*}}"target-features"="+avx2"
-; CHECK-DAG: attributes #[[AVX512]] = { {{.*}}"min-legal-vector-width"="512" {{.*}}"target-features"="+avx512f"
+; CHECK-DAG: attributes #[[AVX512]] = { {{.*}}"min-legal-vector-width"="512" {{.*}}"target-features"="+avx512f,+evex512"
 
 attributes #0 = { nounwind "_ZGVbN4vv_shade" "_ZGVdM8vv_shade" "_ZGVeM16vv_shade" "_ZGVnN4vv_shade" }
 attributes #1 = { nounwind "_ZGVdN8vl_shade_linear" }
