@@ -65,9 +65,6 @@ struct MinGainParser : cl::parser<double> {
   }
 };
 
-#define OPTIONS_VARIABLE "FASTPOW_OPTIONS"
-constexpr const char *OptionsVariable = OPTIONS_VARIABLE;
-
 struct CommandLine {
   cl::opt<bool> FastSpecular{
       "fast-specular", cl::init(false),
@@ -191,12 +188,12 @@ bool hostMatches() {
 /// the last word. A bad word stops the host as a bad -mllvm word does, with
 /// the same line.
 void readEnvironmentOptions() {
-  const char *Words = std::getenv(OptionsVariable);
+  const char *Words = std::getenv("FASTPOW_OPTIONS");
   if (!Words || !*Words)
     return;
   std::string Error;
   raw_string_ostream OS(Error);
-  if (compat::parseOptionsFrom(OptionsVariable, "fastpow (" OPTIONS_VARIABLE ")", OS))
+  if (compat::parseOptionsFrom("FASTPOW_OPTIONS", "fastpow (FASTPOW_OPTIONS)", OS))
     return;
   errs() << OS.str();
   std::exit(1);
