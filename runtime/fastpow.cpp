@@ -159,7 +159,12 @@ float FASTPOW_SCALAR(fastpowf_poly6)(float X, float S) { return floatOf(polyBits
 
 float FASTPOW_SCALAR(fastpowf_total)(float X, float S) {
   ScalarOps O;
-  return floatOf(fastpowTotalBits(O, bitsOf(X), bitsOf(S)));
+  uint32_t XB = bitsOf(X), SB = bitsOf(S);
+  // The fmul core's bits on its domain, in a fifth of the time: a branch
+  // that clamped bases and a positive exponent predict.
+  if (__builtin_expect(totalIsFmul(O, XB, SB), 1))
+    return floatOf(fastpowFmulBits(O, XB, S));
+  return floatOf(fastpowTotalBits(O, XB, SB));
 }
 
 float fastpow_chain_f32(float X, unsigned N) {

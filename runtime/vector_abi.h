@@ -18,6 +18,10 @@
 namespace fastpow {
 namespace vabi {
 
+// Each body is inlined into its entry points (a call in between would
+// cost the one-element entry points a fifth of their time).
+#define FASTPOW_BODY __attribute__((always_inline)) static
+
 template <unsigned Lanes> struct Bodies {
   using Ops = VectorOps<Lanes>;
   using Real = typename Ops::Real;
@@ -25,25 +29,31 @@ template <unsigned Lanes> struct Bodies {
 
   // The fmul and paper cores saturate at once (Datapath.h's saturateAtOnce):
   // the same bits, three cycles shorter.
-  static Real fmul(Real X, Real S) {
+  FASTPOW_BODY Real fmul(Real X, Real S) {
     Ops O;
     Word XB = O.realToBits(X);
     Word Core = fastpowFmulBits(O, XB, S, SaturatedAfter);
     return O.bitsToReal(saturateAtOnce(O, Core, O.eq(XB, O.lit(k::OneBits)), O.bitsAreZero(XB),
                                        O.realIsZero(S)));
   }
-  static Real paper(Real X, Real S) { // fastpowf: s to 8.16, the paper's datapath
+  FASTPOW_BODY Real paper(Real X, Real S) { // fastpowf: s to 8.16, the paper's datapath
     Ops O;
     Word XB = O.realToBits(X), S16 = exponentToFixed(O, O.realToBits(S));
     Word Core = fastpowBits(O, XB, S16, SaturatedAfter);
     return O.bitsToReal(saturateAtOnce(O, Core, O.eq(XB, O.lit(k::OneBits)), O.bitsAreZero(XB),
                                        O.eq(S16, O.lit(0))));
   }
-  static Real total(Real X, Real S) {
+  // On its fast path's domain the total form is the fmul core's: a vector
+  // of such lanes (clamped bases, a positive exponent) takes that body, a
+  // sixth of the branch-free form's cost (fastpow_frontends_bench).
+  FASTPOW_BODY Real total(Real X, Real S) {
     Ops O;
-    return O.bitsToReal(fastpowTotalBits(O, O.realToBits(X), O.realToBits(S)));
+    Word XB = O.realToBits(X), SB = O.realToBits(S);
+    if (__builtin_expect(O.allTrue(totalIsFmul(O, XB, SB)), 1))
+      return fmul(X, S);
+    return O.bitsToReal(fastpowTotalBits(O, XB, SB));
   }
-  template <const PolyRung &Rung> static Real poly(Real X, Real S) {
+  template <const PolyRung &Rung> FASTPOW_BODY Real poly(Real X, Real S) {
     Ops O;
     return O.bitsToReal(fastpowPolyBits(O, O.realToBits(X), S, Rung));
   }
@@ -65,14 +75,32 @@ template <unsigned Lanes> struct Bodies {
       fastpow::vabi::Bodies<LANES>::Real X, fastpow::vabi::Bodies<LANES>::Real S, MASK) {    \
     return fastpow::vabi::Bodies<LANES>::BODY(X, S);                                         \
   }
-/// The scalar entry point \p NAME computed in lane 0 of the 4-lane body
-/// (x86: the others zero), for the ISA \p ISA that dispatch_x86.cpp picks:
-/// in vector registers it is shorter than the scalar code, whose integer
-/// steps fill the integer register file (runtime/CMakeLists.txt).
+#if defined(__x86_64__)
+#include <immintrin.h>
+
+namespace fastpow {
+namespace vabi {
+/// One element in lane 0 of the 4-lane body, the other lanes' inputs 0;
+/// for the total form, whose body tests every lane for its fast path's
+/// domain, they take lane 0's exponent (a base of 0 is in that domain), so
+/// that the test is lane 0's. (A broadcast costs the other bodies 5%.)
+template <Bodies<4>::Real (*Body)(Bodies<4>::Real, Bodies<4>::Real)>
+__attribute__((always_inline)) inline float inLaneZero(float X, float S) {
+  using Real = Bodies<4>::Real;
+  __m128 Exponent = Body == &Bodies<4>::total ? _mm_set1_ps(S) : _mm_set_ss(S);
+  return Body(Real(_mm_set_ss(X)), Real(Exponent))[0];
+}
+} // namespace vabi
+} // namespace fastpow
+#endif
+
+/// The scalar entry point \p NAME computed in lane 0 of the 4-lane body,
+/// for the ISA \p ISA that dispatch_x86.cpp picks: in vector registers it
+/// is shorter than the scalar code, whose integer steps fill the integer
+/// register file (runtime/CMakeLists.txt).
 #define FASTPOW_LANE_ENTRY_POINT(ISA, NAME, BODY)                                           \
   extern "C" float fastpow_lane_##ISA##_##NAME(float X, float S) {                          \
-    using Lanes = fastpow::vabi::Bodies<4>;                                                 \
-    return Lanes::BODY(Lanes::Real(_mm_set_ss(X)), Lanes::Real(_mm_set_ss(S)))[0];          \
+    return fastpow::vabi::inLaneZero<&fastpow::vabi::Bodies<4>::BODY>(X, S);                 \
   }
 
 // A file defines every entry point of fastpow/VectorVariants.def for its ISA

@@ -372,7 +372,10 @@ typename Ops::Word powOfNegLogSigned(Ops &O, typename Ops::Real NegLog,
   auto Underflow = O.andB(O.notB(SNeg), O.ult(O.lit(Bias + (126u << 23) - 1), Biased));
   auto Shifted = O.select(Tiny, O.sub(T, O.lit(64u << 23)), T);
   auto R = twoToMinus(O, Shifted);
-  auto Scaled = O.fmul(O.bitsToReal(R), O.litReal(0x1p-64f));
+  // Only the tiny lanes reach the multiply (the others give it +0): their
+  // products are subnormal, which costs a microcode assist on many cores.
+  auto TinyOnly = O.select(Tiny, R, O.lit(0));
+  auto Scaled = O.fmul(O.bitsToReal(TinyOnly), O.litReal(0x1p-64f));
   R = O.select(Tiny, O.realToBits(Scaled), R);
   R = O.select(Underflow, O.lit(0), R);
   return O.select(Overflow, O.lit(0x7F800000u), R);
@@ -602,6 +605,17 @@ typename Ops::Word doubleExponentToFixed(Ops &O, typename Ops::Word FloatBits,
   auto IsZero = O.eq(O.bor(HiMag, Lo), O.lit(0));
   auto AtLeast = O.select(IsZero, O.lit(0), O.lit(1));
   return O.select(O.ult(Fixed, AtLeast), AtLeast, Fixed);
+}
+
+/// Where fastpowTotalBits is fastpowFmulBits bit for bit: x in [+0, 1] and
+/// s in (0, 65536). The plugin's vector fast path (Plan.h) and the runtime's
+/// entry points take the fmul datapath there; VariantsTest checks the
+/// identity across the domain.
+template <class Ops>
+typename Ops::Bool totalIsFmul(Ops &O, typename Ops::Word X, typename Ops::Word SBits) {
+  auto BaseIn = O.ult(X, O.lit(k::OneBits + 1));
+  auto ExponentIn = O.ult(O.sub(SBits, O.lit(1)), O.lit(k::FmulExponentLimitBits - 1));
+  return O.andB(BaseIn, ExponentIn);
 }
 
 /// pow for every float x and s (the "total" policy): the IEEE special cases

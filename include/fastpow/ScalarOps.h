@@ -28,13 +28,14 @@ struct ScalarOps {
   static Word band(Word A, Word B) { return A & B; }
   static Word bor(Word A, Word B) { return A | B; }
   static Word bxor(Word A, Word B) { return A ^ B; }
-  static Word ashr(Word A, unsigned N) {
-    // Arithmetic shift, spelled out: C++17 leaves >> of negatives to the
-    // implementation.
-    return (A >> N) | (A >> 31 ? ~(~Word(0) >> N) : 0);
-  }
-  static Bool andB(Bool A, Bool B) { return A && B; }
-  static Bool orB(Bool A, Bool B) { return A || B; }
+  // C++17 leaves >> of a negative to the implementation; GCC and clang
+  // define it as the arithmetic shift, one instruction (spelled out, it
+  // was four on the scalar entry points' path).
+  static_assert((-8 >> 1) == -4, "an arithmetic >> of negative integers");
+  static Word ashr(Word A, unsigned N) { return Word(int32_t(A) >> N); }
+  // Every operand is already computed: no short circuit, so no branch.
+  static Bool andB(Bool A, Bool B) { return A & B; }
+  static Bool orB(Bool A, Bool B) { return A | B; }
   static Bool xorB(Bool A, Bool B) { return A != B; }
   static Bool notB(Bool A) { return !A; }
   static Word lshr(Word A, unsigned N) { return A >> N; }

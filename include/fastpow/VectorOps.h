@@ -116,6 +116,13 @@ template <class Types> struct VectorOpsOf {
   }
   static Bool realIsZero(Real A) { return Bool(A == 0.0f); }
   static Bool bitsAreZero(Word A) { return Bool(bitsToReal(A) == 0.0f); }
+  // Whether every lane of a mask is set (for a branch around a vector body).
+  static bool allTrue(Bool M) {
+    bool All = true;
+    for (unsigned I = 0; I < Lanes; ++I)
+      All &= M[I] != 0;
+    return All;
+  }
   static Word recipBits(Word A) { return realToBits(1.0f / bitsToReal(A)); }
 };
 

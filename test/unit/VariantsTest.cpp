@@ -159,14 +159,18 @@ TEST(Total, WholeRangeOfResults) {
 
 // On [+0, 1] with s in (0, 65536), the fmul core's domain, the total form
 // is fastpowf_fmul bit for bit: a vector whose lanes all lie there takes
-// the fmul core's sequence alone (DESIGN.md). Every subnormal and the
-// 2^21 floats below 1 (where the total form's series would start) for two
-// exponents, a stride of the rest for many, and the ends of the range.
+// the fmul core's sequence alone (DESIGN.md), and so do the runtime's entry
+// points. The branch-free form against the fmul core: every subnormal and
+// the 2^21 floats below 1 (where the total form's series would start) for
+// two exponents, a stride of the rest for many, and the ends of the range;
+// then the entry point, which takes the fast path, against the branch-free form.
 TEST(Total, IsTheFmulCoreOnItsDomain) {
-  auto Check = [](uint32_t B, float S) {
-    float X = floatOf(B);
-    ASSERT_EQ(bitsOf(fastpowf_total(X, S)), bitsOf(fastpowf_fmul(X, S)))
-        << "x bits " << B << " s " << S;
+  ScalarOps O;
+  auto Check = [&](uint32_t B, float S) {
+    ASSERT_TRUE(totalIsFmul(O, B, bitsOf(S))) << "x bits " << B << " s " << S;
+    uint32_t Total = fastpowTotalBits(O, B, bitsOf(S));
+    ASSERT_EQ(Total, fastpowFmulBits(O, B, S)) << "x bits " << B << " s " << S;
+    ASSERT_EQ(bitsOf(fastpowf_total(floatOf(B), S)), Total) << "x bits " << B << " s " << S;
   };
   for (float S : {0.75f, 6.35f})
     for (uint32_t B = 0; B <= k::MinNormalBits; ++B)
@@ -181,6 +185,19 @@ TEST(Total, IsTheFmulCoreOnItsDomain) {
   for (float S : {0x1p-149f, 1.0f, 65535.996f})
     for (uint32_t B : {0u, 1u, k::MinNormalBits, k::OneBits - 1, k::OneBits})
       Check(B, S);
+}
+
+// The fast path's domain ends where the identity is no longer claimed.
+TEST(Total, FastPathDomainEnds) {
+  ScalarOps O;
+  const uint32_t Below1 = k::OneBits - 1, Above1 = k::OneBits + 1;
+  for (uint32_t X : {0u, 1u, k::MinNormalBits, Below1, k::OneBits})
+    for (float S : {0x1p-149f, 1.0f, 65535.996f})
+      EXPECT_TRUE(totalIsFmul(O, X, bitsOf(S))) << X << " " << S;
+  for (uint32_t X : {0x80000000u, 0x80000001u, Above1, 0x7F800000u, 0x7FC00000u, 0xBF800000u})
+    EXPECT_FALSE(totalIsFmul(O, X, bitsOf(23.7f))) << X;
+  for (float S : {0.0f, -0.0f, -1.0f, 65536.0f, 1e9f, INFINITY, NAN, -NAN})
+    EXPECT_FALSE(totalIsFmul(O, bitsOf(0.5f), bitsOf(S))) << S;
 }
 
 // The bound on [0, 1] holds for every s, 65536 and far beyond included,

@@ -3,7 +3,8 @@
 // Each vector-function ABI variant the runtime exports (runtime/vector_abi_*),
 // unmasked and masked, against its scalar entry point lane by lane, on the
 // ISAs this CPU runs (the others are reported as skipped): bases in [0, 1]
-// and every other kind of float, specular and arbitrary exponents.
+// and every other kind of float, specular and arbitrary exponents, mixed in
+// a vector and, for the total form's fast path, not.
 //
 //===----------------------------------------------------------------------===//
 
@@ -36,12 +37,16 @@ struct Inputs {
     for (int I = 0; I < (1 << 19); ++I) {
       uint32_t R = G();
       float X1, S1;
-      uint32_t XB = I % 4 ? R % 0x3F800001u : R;
+      // A quarter of the 16-lane blocks lie wholly in [0, 1] x (0, 256), where
+      // the total form's variants take the fmul body.
+      bool Clamped = I / 16 % 4 == 1;
+      uint32_t XB = I % 4 || Clamped ? R % 0x3F800001u : R;
       std::memcpy(&X1, &XB, 4);
       uint32_t SB = G();
       std::memcpy(&S1, &SB, 4);
       X.push_back(X1);
-      S.push_back(I % 8 ? float(G() % 25600) / 100.f : S1);
+      S.push_back(Clamped ? float(G() % 25599 + 1) / 100.f
+                          : I % 8 ? float(G() % 25600) / 100.f : S1);
     }
   }
 };
