@@ -118,7 +118,8 @@ int main(int argc, char **argv) {
       {"clang+plugin fastpowf_total", plugin_##SET##_total},                                  \
       {"clang+plugin -fast-specular powf", fast_##SET##_powf},                                \
       {"one at a time: powf", scalar_##SET##_powf},                                           \
-      {"one at a time: fastpowf_fmul", scalar_##SET##_fmul}
+      {"one at a time: fastpowf_fmul", scalar_##SET##_fmul},                                  \
+      {"one at a time: fastpowf_total", scalar_##SET##_total}
   std::vector<Set> Sets = {
       {"v3", "x86-64-v3", bool(__builtin_cpu_supports("avx2")), {C_ROWS(v3)}},
       {"native", "native", true, {C_ROWS(native)}}};
