@@ -7,10 +7,12 @@
 set(FASTPOW_HW_DIR ${CMAKE_CURRENT_SOURCE_DIR})
 # Each design's sources (the pieces are shared: hw/README.md).
 set(rtl ${FASTPOW_HW_DIR}/rtl)
+set(reduction ${rtl}/mul_reduction.v ${rtl}/mul_booth_wallace.v ${rtl}/mul_csa.v)
 set(FASTPOW_HW_UNIT ${rtl}/fastpow_unit.v ${rtl}/fp_unpack.v ${rtl}/fastpow_log.v
-    ${rtl}/fastpow_exp2.v ${rtl}/mul_csa.v ${rtl}/valid_pipe.v)
-set(fmul_pieces ${rtl}/fp_unpack.v ${rtl}/fmul_unpack.v ${rtl}/fmul_align.v ${rtl}/fmul_pack.v
-    ${rtl}/mul_csa.v ${rtl}/valid_pipe.v)
+    ${rtl}/fastpow_exp2.v ${reduction} ${rtl}/valid_pipe.v)
+set(fmul_pieces ${rtl}/fp_unpack.v ${rtl}/fmul_unpack.v ${rtl}/fmul_sticky.v ${rtl}/fmul_align.v
+    ${rtl}/fmul_pack.v
+    ${reduction} ${rtl}/valid_pipe.v)
 set(FASTPOW_HW_fmul32 ${rtl}/fmul32.v ${fmul_pieces})
 set(FASTPOW_HW_fastpow_fmul ${rtl}/fastpow_fmul.v ${rtl}/fastpow_log.v ${rtl}/fastpow_exp2.v
     ${fmul_pieces})
@@ -26,13 +28,15 @@ find_program(FASTPOW_HW_PYTHON3 python3)
 if(FASTPOW_YOSYS AND FASTPOW_HW_PYTHON3)
   set(ice40_args)
   if(FASTPOW_NEXTPNR)
-    set(ice40_args --nextpnr ${FASTPOW_NEXTPNR} --ice40-seeds 3)
+    # Two seeds a design, five for fmul32 and fastpow_fmul, whose clocks the
+    # bounds compare (hw/README.md's figures: 3 and 10, both reductions).
+    set(ice40_args --nextpnr ${FASTPOW_NEXTPNR} --ice40-seeds 2 --ice40-bound-seeds 5)
   else()
     message(WARNING "Fastpow hw: nextpnr-ice40 not found; hw-synth checks Yosys cells only")
   endif()
   add_test(NAME hw-synth
            COMMAND ${FASTPOW_HW_PYTHON3} ${FASTPOW_HW_DIR}/synth/synth.py
-                   --yosys ${FASTPOW_YOSYS} --check ${ice40_args}
+                   --yosys ${FASTPOW_YOSYS} --check --reductions tree ${ice40_args}
                    --workdir ${CMAKE_CURRENT_BINARY_DIR}/synth)
   set_tests_properties(hw-synth PROPERTIES TIMEOUT 900 LABELS hw)
 else()
@@ -65,8 +69,24 @@ if(FASTPOW_VERILATOR)
   endforeach()
   add_test(NAME hw-lint-mul24
            COMMAND ${FASTPOW_VERILATOR} --lint-only -Wall --top-module mul24
-                   ${rtl}/mul24.v ${rtl}/mul_csa.v)
+                   ${rtl}/mul24.v ${reduction})
   set_tests_properties(hw-lint-mul24 PROPERTIES LABELS hw)
+  # The linear array's builds, which hw/README.md compares, stay clean too.
+  foreach(top fmul32 fastpow_fmul)
+    add_test(NAME hw-lint-${top}-linear
+             COMMAND ${FASTPOW_VERILATOR} --lint-only -Wall -GLINEAR_ARRAY=1 --top-module ${top}
+                     ${FASTPOW_HW_${top}})
+    set_tests_properties(hw-lint-${top}-linear PROPERTIES LABELS hw)
+  endforeach()
+  # The tree at odd and even widths, the designs' among them.
+  foreach(widths "24;24" "25;24" "32;32" "1;1" "7;4" "9;10")
+    list(GET widths 0 wa)
+    list(GET widths 1 wb)
+    add_test(NAME hw-lint-booth-wallace-${wa}x${wb}
+             COMMAND ${FASTPOW_VERILATOR} --lint-only -Wall -GWA=${wa} -GWB=${wb}
+                     --top-module mul_booth_wallace ${rtl}/mul_booth_wallace.v)
+    set_tests_properties(hw-lint-booth-wallace-${wa}x${wb} PROPERTIES LABELS hw)
+  endforeach()
 endif()
 
 add_executable(fastpow-rtl-tb tb/tb_fastpow.cpp)
@@ -91,6 +111,20 @@ set_tests_properties(hw-rtl PROPERTIES TIMEOUT 600 LABELS hw)
 # segments), on the paper's unit.
 add_test(NAME hw-rtl-every-float COMMAND fastpow-rtl-tb --full-index=4 --model=paper)
 set_tests_properties(hw-rtl-every-float PROPERTIES TIMEOUT 900 LABELS hw)
+
+# The partial-product reduction on its own (hw/tb/tb_mul.cpp): every operand
+# pair of every width up to 10 x 10, and 1e7 corner and random pairs at
+# 24 x 24, 25 x 24 and 32 x 32, against the exact product.
+add_executable(fastpow-mul-tb tb/tb_mul.cpp)
+foreach(top mul_small_widths mul_design_widths)
+  verilate(fastpow-mul-tb PREFIX V${top} TOP_MODULE ${top}
+           SOURCES ${FASTPOW_HW_DIR}/tb/mul_reductions.v ${rtl}/mul_booth_wallace.v ${rtl}/mul_csa.v
+           VERILATOR_ARGS -O3 -Wall -Wno-fatal OPT_FAST -O2 OPT_SLOW -O1 OPT_GLOBAL -O2)
+endforeach()
+target_compile_features(fastpow-mul-tb PRIVATE cxx_std_17)
+target_compile_options(fastpow-mul-tb PRIVATE -O2)
+add_test(NAME hw-mul COMMAND fastpow-mul-tb)
+set_tests_properties(hw-mul PROPERTIES TIMEOUT 600 LABELS hw)
 
 # The merged multiplier and Fastpow unit beside the plain multiplier, in one
 # testbench (hw/tb/tb_fmul.cpp): 2e7 interleaved inputs in the test command,

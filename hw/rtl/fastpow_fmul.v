@@ -1,8 +1,8 @@
 // fastpow_fmul.v - an IEEE binary32 multiplier that is also the Fastpow
 // unit (the paper's Fig. 9): both share the operand unpacking, the 25x24
-// carry-save array and the final adder; Fastpow adds its log (fastpow_log),
-// the operand muxes, the underflow compare and its 2^eta stage
-// (fastpow_exp2).
+// partial-product reduction (mul_reduction) and the final adder; Fastpow
+// adds its log (fastpow_log), the operand muxes, the underflow compare and
+// its 2^eta stage (fastpow_exp2).
 //   in_op = 0: out_result = in_a * in_b exactly as fmul32.v (round to
 //              nearest even, subnormals exact, canonical NaN 0x7FC00000)
 //   in_op = 1: out_result = fastpow_bits(in_a, in_b[23:0]) (in_a the base,
@@ -10,10 +10,12 @@
 // Timing: one input per cycle in either mode, switching freely; out_valid
 // is in_valid delayed by 4 cycles in both modes (as fmul32). rst_n
 // (synchronous, active low) clears the valid bits only.
-// The array is 25 columns wide because the 8.16 log of an out-of-domain
-// base (x > 1, inf, NaN) needs 25 bits; its depth (24 rows, in_b's side) is
-// the multiplier's.
-module fastpow_fmul (
+// The multiplier is 25 bits wide on in_a's side because the 8.16 log of an
+// out-of-domain base (x > 1, inf, NaN) needs 25 bits; in_b's side (24 bits,
+// the Booth digits) is the multiplier's.
+module fastpow_fmul #(
+    parameter LINEAR_ARRAY = 0
+) (
     input  wire        clk,
     input  wire        rst_n,
     input  wire        in_valid,
@@ -31,33 +33,54 @@ module fastpow_fmul (
   wire [1:0] special;
   fmul_unpack u_unpack (.a(in_a), .b(in_b), .a_zero(a_zero), .a_exp(a_exp), .a_frac(a_frac),
                         .b_frac(b_frac), .sign(sign), .es(es), .special(special));
-  wire [31:0] neglog;
+  wire [31:0] log_sum, log_carry;
   wire force_res, force_one;
   fastpow_log u_log (.x(in_a), .x_zero(a_zero), .exp(a_exp), .frac(a_frac),
-                     .s_zero(in_b[23:0] == 24'd0), .neglog(neglog),
-                     .force_res(force_res), .force_one(force_one));
-  reg [24:0] s1_a;
+                     .s_zero(in_b[23:0] == 24'd0), .neglog_sum(log_sum),
+                     .neglog_carry(log_carry), .force_res(force_res), .force_one(force_one));
+  // The multiplier's operand a is neglog[31:7] (Fastpow) or the significand
+  // (multiply). The log's carry-propagate adder is split across the stage
+  // boundary: its low 16 bits here, their carry and the high bits' sum and
+  // carry registered, the high adder at the start of stage 2, where the
+  // Booth-Wallace tree leaves room (hw/README.md). In multiply mode the
+  // high adder adds 0 to the significand's high bits.
+  wire [16:0] log_low = {1'b0, log_sum[15:0]} + {1'b0, log_carry[15:0]};
+  wire [24:0] significand = {2'b01, a_frac};
+  reg [8:0] s1_a_low;  // a[8:0]: neglog[15:7], or the significand's
+  reg [15:0] s1_a_high_x, s1_a_high_y;  // a[24:9] = x + y + carry_in
+  reg s1_a_carry_in;
   reg [23:0] s1_b;
   reg [9:0] s1_es;
   reg [1:0] s1_special;
   reg s1_op, s1_sign, s1_force, s1_one;
 
-  // Stage 2: the shared array.
+  // Stage 2: the log's high adder, then the shared reduction.
+  wire [15:0] a_high = s1_a_high_x + s1_a_high_y + {15'd0, s1_a_carry_in};
+  wire [24:0] s1_a = {a_high, s1_a_low};
   wire [48:0] csa_sum, csa_carry;
-  mul_csa #(.WA(25), .WB(24)) u_csa (.a(s1_a), .b(s1_b), .sum(csa_sum), .carry(csa_carry));
+  mul_reduction #(.WA(25), .WB(24), .LINEAR_ARRAY(LINEAR_ARRAY)) u_csa (
+      .a(s1_a), .b(s1_b), .sum(csa_sum), .carry(csa_carry));
   reg [48:0] s2_sum, s2_carry;
   reg [9:0] s2_es;
   reg [1:0] s2_special;
   reg s2_op, s2_sign, s2_force, s2_one;
 
-  // Stage 3: the shared final adder; the multiplier's alignment and
-  // Fastpow's underflow compare, n and y (product in 16.32, shift 9).
-  wire [48:0] product = s2_sum + s2_carry;
+  // Stage 3: the shared final adder; the multiplier's alignment and sticky
+  // bit, Fastpow's underflow compare, n and y (product in 16.32, shift 9).
+  // The final adder as a carry select (two half-length carry chains, the
+  // high half for both carries in): the alignment after it waits for half
+  // the chain.
+  wire [24:0] low_sum = {1'b0, s2_sum[23:0]} + {1'b0, s2_carry[23:0]};
+  wire [24:0] high0 = s2_sum[48:24] + s2_carry[48:24];
+  wire [24:0] high1 = s2_sum[48:24] + s2_carry[48:24] + 25'd1;
+  wire [48:0] product = {low_sum[24] ? high1 : high0, low_sum[23:0]};
   wire [7:0] exp_field;
   wire [22:0] mant;
   wire guard, sticky, overflow;
   fmul_align u_align (.product(product[47:0]), .es(s2_es), .exp_field(exp_field), .mant(mant),
-                      .guard(guard), .sticky(sticky), .overflow(overflow));
+                      .guard(guard), .overflow(overflow));
+  fmul_sticky u_sticky (.product_sum(s2_sum[47:0]), .product_carry(s2_carry[47:0]),
+                        .top(product[47]), .es(s2_es), .sticky(sticky));
   wire underflow = (product[48:32] >= 17'd126);
   reg [7:0] s3_exp;
   reg [22:0] s3_mant;
@@ -76,7 +99,10 @@ module fastpow_fmul (
                        .force_one(s3_one), .result(pow_result));
 
   always @(posedge clk) begin
-    s1_a <= in_op ? neglog[31:7] : {2'b01, a_frac};
+    s1_a_low <= in_op ? log_low[15:7] : significand[8:0];
+    s1_a_high_x <= in_op ? log_sum[31:16] : significand[24:9];
+    s1_a_high_y <= in_op ? log_carry[31:16] : 16'd0;
+    s1_a_carry_in <= in_op & log_low[16];
     s1_b <= in_op ? in_b[23:0] : {1'b1, b_frac};
     s1_es <= es;
     s1_special <= special;
@@ -111,5 +137,5 @@ module fastpow_fmul (
   valid_pipe #(.STAGES(4)) u_valid (.clk(clk), .rst_n(rst_n), .in_valid(in_valid),
                                 .out_valid(out_valid));
 
-  wire unused_ok = &{1'b0, neglog[6:0], product[8:0]};
+  wire unused_ok = &{1'b0, log_low[6:0], product[8:0]};
 endmodule

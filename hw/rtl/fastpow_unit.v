@@ -28,7 +28,7 @@
 //    Datapath.h's ExtraLog - Normal + Offset), and the saturation
 //    conditions of [saturate] (x == 1.0, Mag == 0, s == 0) as two bits.
 //  2 [powOfNegLog, mulWide] LogIn = NegLog >> 7 (8.16) or NegLog (16.16)
-//    times S: partial products reduced to sum + carry (mul_csa).
+//    times S: partial products reduced to sum + carry (mul_reduction).
 //  3 [powOfNegLog] final carry-propagate adder of the product; the underflow
 //    compare (Product >= 126 << (23 + ProductShift)), n = integer part of
 //    Scaled (7 bits suffice when there is no underflow) and y (23 bits).
@@ -36,7 +36,8 @@
 //    the mantissa field, 126 - n into the exponent field, underflow -> 0,
 //    then the saturation mux.
 module fastpow_unit #(
-    parameter WIDE = 1
+    parameter WIDE = 1,
+    parameter LINEAR_ARRAY = 0  // 1: stage 2 is the linear array (mul_reduction)
 ) (
     input  wire        clk,
     input  wire        rst_n,
@@ -61,10 +62,12 @@ module fastpow_unit #(
   wire [22:0] x_frac;
   fp_unpack u_x (.x(in_base), .zero(x_zero), .inf(x_inf), .nan(x_nan), .exp(x_exp), .frac(x_frac));
   wire s_zero = mode_wide ? (in_exp == 32'd0) : (in_exp[23:0] == 24'd0);
-  wire [31:0] neglog;
+  wire [31:0] neglog_sum, neglog_carry;
   wire force_res, force_one;
   fastpow_log u_log (.x(in_base), .x_zero(x_zero), .exp(x_exp), .frac(x_frac), .s_zero(s_zero),
-                     .neglog(neglog), .force_res(force_res), .force_one(force_one));
+                     .neglog_sum(neglog_sum),
+                     .neglog_carry(neglog_carry), .force_res(force_res), .force_one(force_one));
+  wire [31:0] neglog = neglog_sum + neglog_carry;
 
   // Multiplier operands.
   wire [WA-1:0] mul_a;
@@ -87,9 +90,10 @@ module fastpow_unit #(
   // Stage 2: partial products -> carry-save sum + carry.
   // ------------------------------------------------------------------
   wire [W-1:0] csa_sum, csa_carry;
-  mul_csa #(
+  mul_reduction #(
       .WA(WA),
-      .WB(WB)
+      .WB(WB),
+      .LINEAR_ARRAY(LINEAR_ARRAY)
   ) u_csa (
       .a(s1_a),
       .b(s1_b),

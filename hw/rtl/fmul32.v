@@ -10,11 +10,15 @@
 // Stages:
 //  1 fmul_unpack: fp_unpack of both operands (subnormals renormalized by a
 //    leading-zero count and a shift), sign, exponent sum, class
-//  2 24x24 partial products -> carry-save sum + carry (mul_csa)
+//  2 24x24 partial products -> carry-save sum + carry (mul_reduction: the
+//    Booth-Wallace tree, or with LINEAR_ARRAY = 1 the linear array)
 //  3 final 48-bit adder, fmul_align (normalize by one bit, or shift a
-//    subnormal result right; guard and sticky)
+//    subnormal result right; guard bit); the sticky bit beside the adder
+//    (fmul_sticky, from the carry-save pair and es)
 //  4 fmul_pack (round to nearest even, special results)
-module fmul32 (
+module fmul32 #(
+    parameter LINEAR_ARRAY = 0
+) (
     input  wire        clk,
     input  wire        rst_n,
     input  wire        in_valid,
@@ -37,19 +41,28 @@ module fmul32 (
 
   // Stage 2.
   wire [47:0] csa_sum, csa_carry;
-  mul_csa #(.WA(24), .WB(24)) u_csa (.a(s1_a), .b(s1_b), .sum(csa_sum), .carry(csa_carry));
+  mul_reduction #(.WA(24), .WB(24), .LINEAR_ARRAY(LINEAR_ARRAY)) u_csa (
+      .a(s1_a), .b(s1_b), .sum(csa_sum), .carry(csa_carry));
   reg [47:0] s2_sum, s2_carry;
   reg [9:0] s2_es;
   reg s2_sign;
   reg [1:0] s2_special;
 
   // Stage 3.
-  wire [47:0] product = s2_sum + s2_carry;
+  // The final adder as a carry select (two half-length carry chains, the
+  // high half for both carries in): the alignment after it waits for half
+  // the chain.
+  wire [24:0] low_sum = {1'b0, s2_sum[23:0]} + {1'b0, s2_carry[23:0]};
+  wire [23:0] high0 = s2_sum[47:24] + s2_carry[47:24];
+  wire [23:0] high1 = s2_sum[47:24] + s2_carry[47:24] + 24'd1;
+  wire [47:0] product = {low_sum[24] ? high1 : high0, low_sum[23:0]};
   wire [7:0] exp_field;
   wire [22:0] mant;
   wire guard, sticky, overflow;
   fmul_align u_align (.product(product), .es(s2_es), .exp_field(exp_field), .mant(mant),
-                      .guard(guard), .sticky(sticky), .overflow(overflow));
+                      .guard(guard), .overflow(overflow));
+  fmul_sticky u_sticky (.product_sum(s2_sum), .product_carry(s2_carry), .top(product[47]),
+                        .es(s2_es), .sticky(sticky));
   reg [7:0] s3_exp;
   reg [22:0] s3_mant;
   reg s3_guard, s3_sticky, s3_overflow, s3_sign;

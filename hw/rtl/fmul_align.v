@@ -1,6 +1,7 @@
 // fmul_align.v - the IEEE binary32 multiplier's third stage, after the
 // final adder: the 48-bit significand product P aligned to the result's
-// fields, with the guard bit and the sticky bit for rounding.
+// fields, with the guard bit for rounding (the sticky bit is fmul_sticky's,
+// beside the adder).
 //   es >= 1 (normal result): the leading one is P[47] or P[46]; exponent
 //     field es + P[47], overflow when that is >= 255.
 //   es <= 0 (subnormal result, or exactly the smallest normal): P >> -es,
@@ -14,7 +15,6 @@ module fmul_align (
     output wire [ 7:0] exp_field,
     output wire [22:0] mant,
     output wire        guard,
-    output wire        sticky,
     output wire        overflow
 );
   wire        normal = ~es[9] & (es != 10'd0);
@@ -22,12 +22,11 @@ module fmul_align (
   wire [46:0] norm = top ? product[46:0] : {product[45:0], 1'b0};  // the leading one dropped
   wire [ 9:0] es_neg = -es;
   wire [ 4:0] rshift = (es_neg[9:5] != 5'd0) ? 5'd31 : es_neg[4:0];
-  wire [78:0] wide = {product, 31'd0} >> rshift;  // 31 bits below for the sticky
-  wire [47:0] sub = wide[78:31];
+  wire [47:0] sub = product >> rshift;
   wire [ 9:0] exp_normal = es + {9'd0, top};
   assign exp_field = normal ? exp_normal[7:0] : {7'd0, sub[47]};
   assign mant = normal ? norm[46:24] : sub[46:24];
   assign guard = normal ? norm[23] : sub[23];
-  assign sticky = normal ? (norm[22:0] != 23'd0) : ((sub[22:0] != 23'd0) | (wide[30:0] != 31'd0));
+  wire unused_ok = &{1'b0, sub[22:0], norm[22:0]};
   assign overflow = normal & (exp_normal >= 10'd255);
 endmodule

@@ -22,15 +22,45 @@ module fp_unpack (
   assign inf  = (field == 8'hFF) & (x[22:0] == 23'd0);
   assign nan  = (field == 8'hFF) & (x[22:0] != 23'd0);
 
-  // Leading zeros of the 23-bit subnormal mantissa (23 when it is 0).
-  reg [4:0] lz;
-  integer k;
-  always @* begin
-    lz = 5'd23;
-    for (k = 0; k < 23; k = k + 1) if (x[k]) lz = 5'd22 - k[4:0];
-  end
-  wire [ 5:0] sub_shift = {1'b0, lz} + 6'd1;
-  wire [22:0] sub_frac = x[22:0] << sub_shift;  // the leading one drops off the top
+  // Leading zeros of the 23-bit subnormal mantissa (23 when it is 0), as a
+  // tree: the mantissa padded to 32 bits with a one below it, each pair of
+  // bits a (found, position) node, merged five times (one LUT level each
+  // on iCE40, where a priority chain took one LUT per bit).
+  wire [31:0] padded = {x[22:0], 1'b1, 8'd0};
+  // Level L: 32 >> L nodes, node k's position bits in pL[k*L +: L].
+  wire [15:0] f1;
+  wire [15:0] p1;
+  wire [7:0] f2;
+  wire [15:0] p2;
+  wire [3:0] f3;
+  wire [11:0] p3;
+  wire [1:0] f4;
+  wire [7:0] p4;
+  genvar j;
+  generate
+    for (j = 0; j < 16; j = j + 1) begin : g_l1
+      assign f1[j] = padded[2*j+1] | padded[2*j];
+      assign p1[j] = ~padded[2*j+1];
+    end
+    for (j = 0; j < 8; j = j + 1) begin : g_l2
+      assign f2[j] = f1[2*j+1] | f1[2*j];
+      assign p2[2*j+:2] = f1[2*j+1] ? {1'b0, p1[2*j+1]} : {1'b1, p1[2*j]};
+    end
+    for (j = 0; j < 4; j = j + 1) begin : g_l3
+      assign f3[j] = f2[2*j+1] | f2[2*j];
+      assign p3[3*j+:3] = f2[2*j+1] ? {1'b0, p2[(2*j+1)*2+:2]} : {1'b1, p2[(2*j)*2+:2]};
+    end
+    for (j = 0; j < 2; j = j + 1) begin : g_l4
+      assign f4[j] = f3[2*j+1] | f3[2*j];
+      assign p4[4*j+:4] = f3[2*j+1] ? {1'b0, p3[(2*j+1)*3+:3]} : {1'b1, p3[(2*j)*3+:3]};
+    end
+  endgenerate
+  // (f4[0] is set: the padding's one.)
+  wire [4:0] lz = f4[1] ? {1'b0, p4[7:4]} : {1'b1, p4[3:0]};
+  // Shifted up by lz the leading one is bit 22: the fraction is below it.
+  wire [22:0] shifted = x[22:0] << lz;
+  wire [22:0] sub_frac = {shifted[21:0], 1'b0};
+  wire unused_ok = &{1'b0, x[31], shifted[22], f4[0]};  // the sign is the caller's
   assign exp  = is_sub ? -{5'd0, lz} : {2'd0, field};
   assign frac = is_sub ? sub_frac : x[22:0];
 endmodule

@@ -1,11 +1,11 @@
 // mul_csa.v - carry-save partial-product reduction of an unsigned WA x WB
-// multiplier: the first of the two multiplier stages of the Fastpow unit
-// (and of mul24). sum + carry (mod 2^(WA+WB)) is the exact product a * b;
-// the final carry-propagate adder is the second stage, in the instantiating
-// module. The reduction is a linear carry-save array (one row of 3:2
-// counters per partial product), not the paper's Booth-encoded Wallace tree:
-// the same function and about the same number of full adders, with more
-// logic depth. Combinational, Verilog-2005.
+// multiplier as a linear array: one row of 3:2 counters per partial
+// product, WB rows deep. sum + carry (mod 2^(WA+WB)) is the exact product
+// a * b; the final carry-propagate adder is the instantiating module's next
+// stage. The designs' reduction before mul_booth_wallace, and now its
+// comparison (mul_reduction with LINEAR_ARRAY = 1; hw/README.md): the same
+// function, about the same full adders, four times the logic depth.
+// Combinational, Verilog-2005.
 module mul_csa #(
     parameter WA = 24,
     parameter WB = 24
