@@ -153,7 +153,7 @@ def ice40_wrapper(top, params):
 STAGE_MARKERS = [("4 (round / 2^eta, pack)", ("u_pack", "u_exp2", "result")),
                  ("3 (final adder, align)", ("product", "u_align", "underflow", "sticky",
                                              "guard", "mant", "exp_field")),
-                 ("2 (partial products, reduction)", ("csa_", "c_w_", "s_w_")),
+                 ("2 (partial products, reduction)", ("csa_", "c_w_", "s_w_", "u_csa.")),
                  ("1 (unpack, log, operand mux)", ("",))]
 
 
