@@ -80,14 +80,13 @@ template <unsigned Lanes> struct Bodies {
 
 namespace fastpow {
 namespace vabi {
-/// One element in lane 0 of the 4-lane body, the other lanes' inputs 0;
-/// for the total form, whose body tests every lane for its fast path's
-/// domain, they take lane 0's exponent (a base of 0 is in that domain), so
-/// that the test is lane 0's. (A broadcast costs the other bodies 5%.)
+/// One element in lane 0 of the 4-lane body. The other lanes compute 0 to
+/// the power 1, a pair inside every body's fast path (the total form tests
+/// all lanes for its domain), so that a body's test of every lane is lane 0's.
 template <Bodies<4>::Real (*Body)(Bodies<4>::Real, Bodies<4>::Real)>
 __attribute__((always_inline)) inline float inLaneZero(float X, float S) {
   using Real = Bodies<4>::Real;
-  __m128 Exponent = Body == &Bodies<4>::total ? _mm_set1_ps(S) : _mm_set_ss(S);
+  __m128 Exponent = _mm_move_ss(_mm_set1_ps(1.0f), _mm_set_ss(S));
   return Body(Real(_mm_set_ss(X)), Real(Exponent))[0];
 }
 } // namespace vabi
